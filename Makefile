@@ -42,10 +42,10 @@ tune: $(STAMP)      ## re-run the gain search of every tunable baseline (writes 
 	$(FTI) tune lee_buss admittance_pi seraji_colbaugh jung_hsia_bonitz duan_variable_damping
 
 paper: $(STAMP)     ## continuous-time reproduction of the paper's numbers and figures
-	$(PY) -m baselines.paper_continuous
+	$(PY) -m fti.studies.paper_continuous
 
 stability: $(STAMP) ## sampled-loop stability limit and the k_e sweep on the arm
-	$(PY) -m baselines.sampled_stability
+	$(PY) -m fti.studies.sampled_stability
 
 clean:
 	rm -rf runs .pytest_cache

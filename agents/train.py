@@ -11,8 +11,8 @@ A run writes ``runs/<algo>/<id>/`` (id ``seed<seed>`` unless ``--run-dir``):
 ``config.yml`` (the config used, with algo and seed), ``versions.json``,
 ``monitor/`` (``Monitor`` CSVs), ``tb/`` (tensorboard), ``checkpoints/``
 (``CheckpointCallback`` with VecNormalize statistics), ``best/`` (the
-``EvalCallback``'s best model on the first ``n_eval_episodes`` scenarios of the
-``dev`` suite, with its VecNormalize statistics and config), ``model.zip`` +
+``EvalCallback``'s best model on the first ``n_eval_episodes`` of the eval scenarios (the
+``dev`` suite from ``fti train``), with its VecNormalize statistics and config), ``model.zip`` +
 ``vecnormalize.pkl`` (final) and ``summary.json`` (wall time, fps, best eval).
 ``--resume`` continues from the newest checkpoint (with SAC's replay buffer). Training draws scenarios
 from the training family only (``env_kwargs.scenario``, default ``random/train``).
@@ -31,13 +31,11 @@ import numpy as np
 import yaml
 from stable_baselines3.common.callbacks import BaseCallback
 
-from fti_env.scenario import CONFIG_DIR
 from fti_env.validation import ConfigError, as_int, check_keys
 
 ENV_ID = "FTI/GainTuning-v0"
 TRAIN_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_kwargs", "policy_kwargs", "eval_freq",
               "n_eval_episodes", "checkpoint_freq")
-EVAL_SUITE = "dev"
 
 
 class SaveVecNormalizeOnBest(BaseCallback):
@@ -75,7 +73,7 @@ class SuiteCycle(gym.Wrapper):
 def load_config(path: Path, algo: str) -> dict:
     from stable_baselines3 import PPO, SAC
 
-    from fti_env.scenario import read_yaml
+    from fti_env.config_files import read_yaml
 
     raw = read_yaml(path)
     if not isinstance(raw, dict) or ENV_ID not in raw:
@@ -94,12 +92,6 @@ def load_config(path: Path, algo: str) -> dict:
     return cfg
 
 
-def _versions() -> dict:
-    from fti_env.evaluation import git_commit, software_versions
-
-    return {**software_versions(), "git_commit": git_commit()}
-
-
 def _latest_checkpoint(run: Path) -> tuple[Path, Path | None, int] | None:
     best = None
     for p in (run / "checkpoints").glob("rl_model_*_steps.zip"):
@@ -110,8 +102,13 @@ def _latest_checkpoint(run: Path) -> tuple[Path, Path | None, int] | None:
     return best
 
 
-def train(algo: str, config_path: Path, seed: int = 0, run_dir: Path | None = None, resume: bool = False,
-          n_timesteps: int | None = None, progress: bool = True) -> dict:
+def train(algo: str, config_path: Path, eval_scenarios, seed: int = 0, run_dir: Path | None = None,
+          resume: bool = False, n_timesteps: int | None = None, progress: bool = True,
+          provenance: dict | None = None) -> dict:
+    """Train ``algo`` with the RL-Zoo-format config; EvalCallback plays ``eval_scenarios`` in turn.
+
+    ``provenance`` (software versions, git commit) is written to ``versions.json`` in the run dir.
+    """
     import torch
     from stable_baselines3 import PPO, SAC
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
@@ -119,8 +116,7 @@ def train(algo: str, config_path: Path, seed: int = 0, run_dir: Path | None = No
     from stable_baselines3.common.monitor import Monitor
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-    import fti_env  # noqa: F401
-    from fti_env.suites import load_suite
+    import agents  # noqa: F401  (registers FTI/GainTuning-v0)
 
     torch.set_num_threads(1)
     cfg = load_config(config_path, algo)
@@ -133,14 +129,13 @@ def train(algo: str, config_path: Path, seed: int = 0, run_dir: Path | None = No
     n_envs = int(cfg.get("n_envs", 1))
     (run / "config.yml").write_text(yaml.safe_dump({"algo": algo, "seed": seed, "env_id": ENV_ID, **cfg,
                                                     "n_timesteps": total, "env_kwargs": env_kwargs}, sort_keys=False))
-    (run / "versions.json").write_text(json.dumps(_versions(), indent=1))
+    (run / "versions.json").write_text(json.dumps(provenance or {}, indent=1))
 
     venv = make_vec_env(ENV_ID, n_envs=n_envs, seed=seed, env_kwargs=env_kwargs, vec_env_cls=DummyVecEnv,
                         monitor_dir=str(run / "monitor"))
-    dev = load_suite(EVAL_SUITE)
     n_eval = int(cfg.get("n_eval_episodes", 12))
     eval_env = DummyVecEnv([lambda: Monitor(SuiteCycle(gym.make(ENV_ID, **{**env_kwargs, "scenario": "paper/fig6"}),
-                                                       dev.scenarios[:n_eval]))])
+                                                       list(eval_scenarios)[:n_eval]))])
     norm = cfg.get("normalize", False)
     ckpt = _latest_checkpoint(run) if resume else None
     if norm is not False:
@@ -186,13 +181,3 @@ def train(algo: str, config_path: Path, seed: int = 0, run_dir: Path | None = No
                "best_eval_mean_reward": float(evals["results"].mean(axis=1).max()) if evals is not None else None}
     (run / "summary.json").write_text(json.dumps(summary, indent=1))
     return summary
-
-
-def train_from_cli(args) -> int:
-    config = Path(args.config) if args.config else CONFIG_DIR / "agents" / f"{args.algo}.yml"
-    if not config.is_file():
-        raise ConfigError(f"--config: {config} does not exist")
-    s = train(args.algo, config, seed=args.seed, run_dir=Path(args.run_dir) if args.run_dir else None,
-              resume=args.resume, n_timesteps=args.n_timesteps, progress=not args.no_progress)
-    print(json.dumps(s, indent=1))
-    return 0

@@ -69,7 +69,7 @@ class LeeBuss(Controller):
         "paper": LeeBussGains(),
         # the paper's gains with k0 k_v de_f/dt moved into the damping at the paper's wall (k_e = 1e4 N/m):
         # b' = b + k0 k_v k_e, k_v = 0; same continuous-time poles and e_ss, stable when sampled
-        # (baselines.sampled_stability.sampled_equivalent_gains, docs/sampled_stability.md)
+        # (fti.studies.sampled_stability.sampled_equivalent_gains, docs/sampled_stability.md)
         "paper_sampled": LeeBussGains(b_n_s_per_m=100.0 + 1.0e3 * 26.0 * 1.0e4, k_v_s=0.0),
     }  # "tuned": configs/tuned/lee_buss.yaml, written by `fti tune lee_buss`
     SEARCH_SPACE: ClassVar[dict[str, tuple[float, float, str]]] = {

@@ -1,4 +1,6 @@
-"""Where the ``tuned`` presets live: ``configs/tuned/<controller>.yaml``, written by ``fti tune``.
+"""Where the ``tuned`` presets live: the shipped ``configs/tuned/<controller>.yaml``, written by ``fti tune``
+(which writes under the working directory, ``configs/tuned/`` by default: run it from the checkout's root to
+update the shipped presets).
 
 Each file records the gains, the search that found them and its objective, so
 a ``tuned`` preset is reproducible: re-running the command in ``generated_by``
@@ -11,10 +13,10 @@ from pathlib import Path
 
 import yaml
 
-from fti_env.scenario import CONFIG_DIR, read_yaml
+from fti_env.config_files import config_path, read_yaml
 from fti_env.validation import ConfigError
 
-TUNED_DIR = CONFIG_DIR / "tuned"
+TUNED_DIR = config_path("tuned")
 
 
 def tuned_path(controller: str) -> Path:
@@ -35,8 +37,9 @@ def load_tuned_gains(controller: str, gains_cls):
         raise ConfigError(f"{path}: {exc}") from None
 
 
-def write_tuned_gains(controller: str, record: dict) -> Path:
-    path = tuned_path(controller)
+def write_tuned_gains(controller: str, record: dict, out_dir: Path = Path("configs") / "tuned") -> Path:
+    """Write a tuned preset to ``out_dir/<controller>.yaml`` (relative to the working directory)."""
+    path = Path(out_dir) / f"{controller}.yaml"
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w") as fh:
         yaml.safe_dump(record, fh, sort_keys=False)

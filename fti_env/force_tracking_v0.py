@@ -85,7 +85,8 @@ from fti_env import observation as obs_layout
 from fti_env.arm import N_JOINTS, InnerLoop, load_model, solve_start_pose
 from fti_env.contact import MujocoWallContact, SpringWallContact
 from fti_env.force_sensor import ForceSensor
-from fti_env.scenario import Scenario, load_scenario
+from fti_env.scenario import Scenario
+from fti_env.scenario_catalog import load_scenario
 from fti_env.scenario_family import ScenarioFamily
 from fti_env.validation import ConfigError, as_int, non_negative, positive
 

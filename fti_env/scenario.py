@@ -28,8 +28,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from fti_env.desired_force import DesiredForce
 from fti_env.force_sensor import SensorModel
 from fti_env.motion import Motion
@@ -37,8 +35,6 @@ from fti_env.validation import ConfigError, as_float, as_int, check_keys, choice
 from fti_env.wall_profile import WallProfile
 from fti_env.wall_stiffness import StiffnessSchedule
 
-CONFIG_DIR = Path(__file__).resolve().parents[1] / "configs"
-SCENARIO_DIR = CONFIG_DIR / "scenarios"
 CONTACT_MODELS = ("spring", "mujoco")
 INITIAL_KINDS = ("just_contact", "approach")
 _KEYS = ["name", "description", "wall", "force", "x_d_m", "motion", "initial", "duration_s", "control_hz",
@@ -156,48 +152,3 @@ class Scenario:
             "physics_hz": self.physics_hz, "sensor": self.sensor.to_config(),
             "safety_force_n": self.safety_force_n, "contact_loss_limit_s": self.contact_loss_limit_s,
         }
-
-
-def available_scenarios() -> list[str]:
-    """Names of the YAML files under configs/scenarios, e.g. ``paper/fig6``, ``random/train``."""
-    return sorted(str(p.relative_to(SCENARIO_DIR).with_suffix("")) for p in SCENARIO_DIR.rglob("*.yaml"))
-
-
-def read_yaml(path: Path) -> Any:
-    """Parse a YAML file; a syntax error names the file and line."""
-    try:
-        with open(path) as fh:
-            return yaml.safe_load(fh)
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{path}: malformed YAML: {exc}") from None
-
-
-def resolve_source(spec: Any) -> tuple[Any, str]:
-    """Turn a name, path or dict into (parsed config, source label)."""
-    if isinstance(spec, dict):
-        return spec, str(spec.get("name", "<dict>"))
-    if isinstance(spec, Path) or (isinstance(spec, str) and spec.endswith((".yaml", ".yml"))):
-        path = Path(spec)
-        if not path.is_file():
-            raise ConfigError(f"scenario: file {str(path)!r} does not exist")
-        return read_yaml(path), str(path)
-    if isinstance(spec, str):
-        path = SCENARIO_DIR / f"{spec}.yaml"
-        if not path.is_file():
-            raise ConfigError(f"scenario: unknown scenario {spec!r}; available: {available_scenarios()}")
-        return read_yaml(path), spec
-    raise ConfigError(f"scenario: expected a name, a YAML path or a dict, got {type(spec).__name__}")
-
-
-def load_scenario(spec: Any):
-    """A :class:`Scenario`, or a :class:`~fti_env.scenario_family.ScenarioFamily` for a family file."""
-    from fti_env.scenario_family import ScenarioFamily
-
-    if isinstance(spec, (Scenario, ScenarioFamily)):
-        return spec
-    cfg, source = resolve_source(spec)
-    if isinstance(cfg, dict) and "family" in cfg:
-        return ScenarioFamily.from_config(cfg, source)
-    if isinstance(cfg, dict) and "name" not in cfg:
-        cfg = {**cfg, "name": source}
-    return Scenario.from_config(cfg, source)

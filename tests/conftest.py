@@ -7,10 +7,10 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-import fti_env
-from fti_env.scenario import load_scenario
+import fti
+from fti_env.scenario_catalog import load_scenario
 
-gym.register_envs(fti_env)
+gym.register_envs(fti)
 
 
 def scenario_dict(name: str = "paper/fig6", **changes) -> dict:

@@ -72,6 +72,12 @@ def test_gain_env_is_deterministic_per_seed():
     np.testing.assert_array_equal(run(5), run(5))
 
 
+def _eval_scenarios():
+    from fti.suites import load_suite
+
+    return load_suite("dev").scenarios
+
+
 def _tiny_config(tmp_path, algo="ppo"):
     cfg = {"FTI/GainTuning-v0": {
         "n_timesteps": 512, "policy": "MlpPolicy", "n_envs": 2,
@@ -88,13 +94,13 @@ def test_short_ppo_run_trains_saves_resumes_and_loads(tmp_path):
     from agents.train import train
 
     run = tmp_path / "run"
-    s = train("ppo", _tiny_config(tmp_path), seed=0, run_dir=run, progress=False)
+    s = train("ppo", _tiny_config(tmp_path), _eval_scenarios(), seed=0, run_dir=run, progress=False)
     assert s["timesteps"] >= 512 and (run / "model.zip").is_file() and (run / "vecnormalize.pkl").is_file()
     assert list((run / "checkpoints").glob("rl_model_*_steps.zip"))
     assert list((run / "monitor").glob("*.monitor.csv")) and (run / "tb").is_dir()
     with pytest.raises(ConfigError, match="--resume"):
-        train("ppo", _tiny_config(tmp_path), seed=0, run_dir=run, progress=False)
-    s2 = train("ppo", _tiny_config(tmp_path), seed=0, run_dir=run, resume=True, n_timesteps=1024, progress=False)
+        train("ppo", _tiny_config(tmp_path), _eval_scenarios(), seed=0, run_dir=run, progress=False)
+    s2 = train("ppo", _tiny_config(tmp_path), _eval_scenarios(), seed=0, run_dir=run, resume=True, n_timesteps=1024, progress=False)
     assert s2["timesteps"] >= 1024 and s2["trained_this_call"] <= 1024 - 512
     ctrl = load_policy_controller(str(run / "model.zip"))
     assert ctrl.n == 10
@@ -113,8 +119,8 @@ def test_config_typo_is_rejected(tmp_path):
 
 @pytest.mark.parametrize("algo", ["ppo", "sac"])
 def test_pretrained_policy_evaluates_deterministically(algo):
-    from fti_env.evaluation import run_one
-    from fti_env.scenario import load_scenario
+    from fti.evaluation import run_one
+    from fti_env.scenario_catalog import load_scenario
 
     cfg = load_scenario("paper/fig8").to_config()
     a = run_one(f"policy:{algo}", cfg, seed=0, with_reference=False)
@@ -159,10 +165,10 @@ def test_short_sac_run_resumes_with_its_replay_buffer(tmp_path):
     path = tmp_path / "sac.yml"
     path.write_text(yaml.safe_dump(cfg))
     run = tmp_path / "run"
-    train("sac", path, seed=0, run_dir=run, progress=False)
+    train("sac", path, _eval_scenarios(), seed=0, run_dir=run, progress=False)
     buffer = run / "checkpoints" / "rl_model_replay_buffer_200_steps.pkl"
     assert buffer.is_file()
-    s = train("sac", path, seed=0, run_dir=run, resume=True, n_timesteps=500, progress=False)
+    s = train("sac", path, _eval_scenarios(), seed=0, run_dir=run, resume=True, n_timesteps=500, progress=False)
     assert s["timesteps"] == 500 and s["trained_this_call"] == 300
     model = SAC.load(run / "model.zip", device="cpu")
     model.load_replay_buffer(buffer)

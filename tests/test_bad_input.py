@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from conftest import scenario_dict
-from fti_env.scenario import load_scenario
+from fti_env.scenario_catalog import load_scenario
 from fti_env.validation import ConfigError
 
 

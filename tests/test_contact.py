@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import scenario_dict
-from fti_env.plant_checks import free_space_tracking, static_press
+from fti.plant_checks import free_space_tracking, static_press
 from fti_env.wall_profile import WallProfile
 
 

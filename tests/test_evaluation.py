@@ -6,11 +6,11 @@ import math
 import numpy as np
 import pytest
 
-from fti_env.cli import main
-from fti_env.evaluation import evaluate, load_traces, write_results
-from fti_env.leaderboard import group_by_suite, read_results, render
-from fti_env.scenario import load_scenario
-from fti_env.suites import Suite, load_suite
+from fti.cli import main
+from fti.evaluation import evaluate, load_traces, write_results
+from fti.leaderboard import group_by_suite, read_results, render
+from fti_env.scenario_catalog import load_scenario
+from fti.suites import Suite, load_suite
 from fti_env.validation import ConfigError
 
 
@@ -132,7 +132,7 @@ def test_cli_eval_writes_results(tmp_path, capsys):
 
 
 def test_paired_comparison():
-    from fti_env.leaderboard import paired_comparison
+    from fti.leaderboard import paired_comparison
 
     a, b = _fake("a"), _fake("b")
     a["episodes"] = [{"scenario": f"s{i}", "seed": 0, "score": 50.0 + i} for i in range(10)]

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from fti_env.metrics import episode_metrics
+from fti.metrics import episode_metrics
 
 DT = 0.002
 T = np.arange(0, 4.0 + DT / 2, DT)

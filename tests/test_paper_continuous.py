@@ -1,6 +1,6 @@
 """The continuous-time 1-DoF reproduction against the paper's own numbers (Lee & Buss 2008).
 
-Expected values are derived in baselines/paper_continuous.py's docstring:
+Expected values are derived in fti/studies/paper_continuous.py's docstring:
 e_ss = f_d/(1 + k0 k_f), tau = (b + k0 k_v k_e)/((1 + k0 k_f) k_e), k_ss = f_ss/x_dc_ss.
 """
 
@@ -9,7 +9,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from baselines.paper_continuous import (PaperCase, case_from_scenario, closed_loop_poles, format_table,
+from fti.studies.paper_continuous import (PaperCase, case_from_scenario, closed_loop_poles, format_table,
                                         paper_case, plot_case, rise_time_s, simulate, summarize)
 from fti_env.motion import Motion
 from fti_env.validation import ConfigError

@@ -1,6 +1,6 @@
 """The sampled Lee & Buss loop: analytic stability limit vs simulation (ideal plant and arm).
 
-Derivation in baselines/sampled_stability.py; the numbers asserted here:
+Derivation in fti/studies/sampled_stability.py; the numbers asserted here:
 ZOH, b = 100, k_e = 1e4, T = 2 ms, m = 1, k_v = 0: k0 k_f < k_e^-1 b beta (e^{bT} - 1)/(e^{bT} - 1 - bT) - 1 = 9.3446;
 Euler: k0 k_f < m (4 - 2 b T/m)/(k_e T^2) - 1 = 89; ZOH large b: 2b/(T - 2m/b)/k_e - 1 (3102.4 at b = 3e4).
 """
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from baselines.lee_buss import LeeBuss, LeeBussGains
-from baselines.sampled_stability import (arm_scenario, classify_episode, closed_loop_matrix, dominant_pole_large_b,
+from fti.studies.sampled_stability import (arm_scenario, classify_episode, closed_loop_matrix, dominant_pole_large_b,
                                          filter_matrices, filter_matrices_formula, inner_loop_max_stable_k0kf,
                                          k0kf_limit_formula, k0kf_limit_large_b, max_stable_k0kf, run_arm_episode,
                                          sampled_equivalent_gains, simulate_ideal, spectral_radius, steps_to_exceed,

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from fti_env.score import FAILED_SCORE, aggregate, episode_score, iqm
+from fti.score import FAILED_SCORE, aggregate, episode_score, iqm
 
 
 def test_episode_score_anchors():

@@ -2,8 +2,8 @@
 
 import pytest
 
-from fti_env.evaluation import evaluate
-from fti_env.suites import load_suite
+from fti.evaluation import evaluate
+from fti.suites import load_suite
 
 pytestmark = pytest.mark.slow
 

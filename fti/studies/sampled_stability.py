@@ -76,7 +76,7 @@ adds a 1-DoF model of it (effective mass Lambda along the normal,
 x'' = K_v (K_x (x_c - x) - x') - f/Lambda, the acceleration command held over T,
 the wall acting continuously), which the sweep also reports. Findings and the
 figure: ``docs/sampled_stability.md``; regenerate with
-``python -m baselines.sampled_stability``.
+``python -m fti.studies.sampled_stability``.
 """
 
 from __future__ import annotations
@@ -95,8 +95,8 @@ from fti_env.ideal_plant import IdealPlant
 from fti_env.observation import IDX
 from fti_env.validation import ConfigError, choice, non_negative, positive
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-FIGURE_DIR = REPO_ROOT / "docs" / "figures"
+
+FIGURE_DIR = Path("docs") / "figures"  # under the working directory (the checkout's docs when run from its root)
 DIVERGED_REASONS = ("diverged", "safety_limit", "joint_limit", "contact_lost")
 K_V_VALUES_S = (0.0, 1.0e-4, 1.0e-3, 1.0e-2, 0.1)
 OSCILLATION_RMS_N = 1.0  # RMS step-to-step force change over the last quarter above this: "oscillating"
@@ -338,7 +338,7 @@ def inner_loop_max_stable_k0kf(gains: LeeBussGains, k_e_n_per_m: float, dt_s: fl
 def arm_scenario(k_e_n_per_m: float, control_hz: int, duration_s: float = 2.0, physics_hz: int = 2000,
                  base: str = "paper/fig6") -> dict:
     """``base`` as a dict with a constant k_e, a shorter duration and the given rates."""
-    from fti_env.scenario import load_scenario
+    from fti_env.scenario_catalog import load_scenario
 
     cfg = copy.deepcopy(load_scenario(base).to_config())
     cfg["wall"]["stiffness"] = {"kind": "constant", "k_e_n_per_m": positive("k_e_n_per_m", k_e_n_per_m)}

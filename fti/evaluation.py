@@ -1,7 +1,7 @@
 """``fti eval``: run a controller on a suite for N seeds, score it, write results.
 
 Every episode is run twice: the controller, and the score's reference
-(``pure_impedance:paper``) on the same scenario and seed (:mod:`fti_env.score`).
+(``pure_impedance:paper``) on the same scenario and seed (:mod:`fti.score`).
 Episodes run in a local process pool with ``workers > 1`` (each worker builds
 its own env), else in this process. The results JSON holds the controller,
 the suite and its version, the score version, per-episode metrics and scores,
@@ -27,11 +27,11 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 
-from fti_env.metrics import METRIC_NAMES, trace_metrics
-from fti_env.rollout import run_episode
+from fti.metrics import METRIC_NAMES, trace_metrics
+from fti.rollout import run_episode
 from fti_env.scenario import Scenario
-from fti_env.score import REFERENCE_CONTROLLER, SCORE_VERSION, aggregate, episode_score, iqm
-from fti_env.suites import Suite
+from fti.score import REFERENCE_CONTROLLER, SCORE_VERSION, aggregate, episode_score, iqm
+from fti.suites import Suite
 
 RESULTS_FORMAT = 1
 _ENV = None

@@ -102,7 +102,7 @@ def scenario_events(scenario) -> list[float]:
 
 
 def trace_metrics(trace, scenario) -> dict:
-    """:func:`episode_metrics` of a :class:`fti_env.rollout.Trace` of ``scenario``."""
+    """:func:`episode_metrics` of a :class:`fti.rollout.Trace` of ``scenario``."""
     s_d = np.array([scenario.motion(t)[0] for t in trace["t_s"]])
     return episode_metrics(trace["t_s"], trace["f_true_n"], trace["f_d_n"], trace["s_m"], s_d,
                            scenario_events(scenario), trace.termination_reason, scenario.duration_s)

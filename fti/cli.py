@@ -1,7 +1,8 @@
 """The ``fti`` command line. ``fti --help`` lists the commands; each has ``--help``.
 
-fti_env depends on nothing above it: baselines and agents are imported inside
-the commands that need them.
+The harness's top: it may import every layer below (agents, baselines,
+fti_env); each command imports what it needs when it runs, so ``fti --help``
+stays fast.
 """
 
 from __future__ import annotations
@@ -29,11 +30,11 @@ def cmd_controllers(args) -> int:
 def cmd_run(args) -> int:
     import gymnasium as gym
 
-    from fti_env.evaluation import resolve_controller
-    from fti_env.metrics import trace_metrics
-    from fti_env.plots import plot_episode
-    from fti_env.rollout import run_episode
-    from fti_env.video import record_episode
+    from fti.evaluation import resolve_controller
+    from fti.metrics import trace_metrics
+    from fti.plots import plot_episode
+    from fti.rollout import run_episode
+    from fti.video import record_episode
 
     out = Path(args.out)
     traces = {}
@@ -52,14 +53,14 @@ def cmd_run(args) -> int:
 
 
 def cmd_plant(args) -> int:
-    from fti_env.plant_checks import report
+    from fti.plant_checks import report
 
     print(report())
     return 0
 
 
 def cmd_bench(args) -> int:
-    from fti_env.bench import format_report, measure
+    from fti.bench import format_report, measure
 
     r = measure(args.scenario, n_steps=args.steps, repeats=args.repeats)
     print(format_report(r))
@@ -69,10 +70,11 @@ def cmd_bench(args) -> int:
 
 
 def cmd_eval(args) -> int:
-    from fti_env.evaluation import evaluate, write_results
-    from fti_env.leaderboard import markdown_table
-    from fti_env.suites import Suite, load_suite
-    from fti_env.scenario import load_scenario, Scenario
+    from fti.evaluation import evaluate, write_results
+    from fti.leaderboard import markdown_table
+    from fti.suites import Suite, load_suite
+    from fti_env.scenario import Scenario
+    from fti_env.scenario_catalog import load_scenario
 
     spec = f"policy:{args.policy}" if args.policy else args.controller
     if not spec:
@@ -95,7 +97,7 @@ def cmd_eval(args) -> int:
 
 
 def cmd_leaderboard(args) -> int:
-    from fti_env.leaderboard import read_results, render
+    from fti.leaderboard import read_results, render
 
     files = [Path(p) for p in args.results]
     paths = [q for p in files for q in (sorted(p.glob("*.json")) if p.is_dir() else [p])]
@@ -111,7 +113,7 @@ def cmd_leaderboard(args) -> int:
 
 
 def cmd_compare(args) -> int:
-    from fti_env.leaderboard import paired_comparison, read_results
+    from fti.leaderboard import paired_comparison, read_results
 
     r = paired_comparison(read_results(args.a), read_results(args.b))
     print(f"{r['a']} - {r['b']} on {r['suite']}, paired over {r['n']} episodes: mean score difference "
@@ -121,7 +123,7 @@ def cmd_compare(args) -> int:
 
 
 def cmd_plot(args) -> int:
-    from fti_env.plots import plot_results
+    from fti.plots import plot_results
 
     for path in plot_results(args.results, Path(args.out), args.max_scenarios):
         print(f"wrote {path}")
@@ -129,34 +131,35 @@ def cmd_plot(args) -> int:
 
 
 def cmd_suite(args) -> int:
-    from fti_env.suites import SUITE_DIR, build_suite, write_suite
+    from fti.suites import build_suite, write_suite
 
     cfg = build_suite(args.name, args.family, args.n, args.seed, args.seeds, args.version, args.description)
-    path = write_suite(cfg, Path(args.out) if args.out else SUITE_DIR / f"{args.name}.yaml")
+    path = write_suite(cfg, Path(args.out) if args.out else Path("configs") / "suites" / f"{args.name}.yaml")
     print(f"wrote {path} ({args.n} scenarios; {cfg['generated_by']})")
     return 0
 
 
 def cmd_tune(args) -> int:
-    from baselines.tuning import tune
+    from fti.tuning import tune
 
     for name in args.controller:
         rec = tune(name, n_scenarios=args.n_scenarios, n_candidates=args.n_candidates,
-                   refine_rounds=args.refine_rounds, n_refine=args.n_refine, seed=args.seed, workers=args.workers)
+                   refine_rounds=args.refine_rounds, n_refine=args.n_refine, seed=args.seed, workers=args.workers,
+                   out_dir=Path(args.out_dir))
         print(f"{name}: score IQM {rec['score_iqm']['iqm']:.1f} (default preset "
               f"{rec['default_preset_score_iqm']['iqm']:.1f}); gains {rec['gains']}")
     return 0
 
 
 def cmd_demo(args) -> int:
-    from fti_env.demo import run_demo
+    from fti.demo import run_demo
 
     run_demo(Path(args.out), workers=args.workers, video=not args.no_video)
     return 0
 
 
 def cmd_train(args) -> int:
-    from agents.train import train_from_cli
+    from fti.training import train_from_cli
 
     return train_from_cli(args)
 
@@ -231,10 +234,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--seeds", type=int, nargs="+", default=[0, 1])
     s.add_argument("--version", type=int, default=1)
     s.add_argument("--description", default="")
-    s.add_argument("--out")
+    s.add_argument("--out", help="suite YAML path [configs/suites/<name>.yaml under the working directory]")
     s.set_defaults(func=cmd_suite)
 
-    s = sub.add_parser("tune", help="search a controller's gains on random/train; writes configs/tuned/")
+    s = sub.add_parser("tune", help="search a controller's gains on random/train; writes <out-dir>/<name>.yaml")
     s.add_argument("controller", nargs="+")
     s.add_argument("--n-scenarios", type=int, default=16)
     s.add_argument("--n-candidates", type=int, default=40)
@@ -242,6 +245,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--n-refine", type=int, default=12)
     s.add_argument("--seed", type=int, default=42)
     s.add_argument("--workers", type=int, default=2)
+    s.add_argument("--out-dir", default="configs/tuned",
+                   help="folder for the presets, under the working directory [configs/tuned]")
     s.set_defaults(func=cmd_tune)
 
     s = sub.add_parser("demo", help="the main job: paper suite with the reference laws, figures and a video")
@@ -265,7 +270,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     from fti_env.validation import ConfigError
 
-    import fti_env  # noqa: F401  (registers the envs)
+    import fti  # noqa: F401  (registers every env id)
 
     args = build_parser().parse_args(argv)
     try:

@@ -1,4 +1,4 @@
-"""Pick the policy that ships in ``agents/pretrained/<algo>/``: ``python -m agents.select_pretrained ppo``.
+"""Pick the policy that ships in ``agents/pretrained/<algo>/``: ``python -m fti.select_pretrained ppo``.
 
 Every run under ``runs/<algo>/seed*/`` offers its final model and, when its
 VecNormalize statistics were kept, EvalCallback's best model. Each candidate is
@@ -15,9 +15,8 @@ import shutil
 import sys
 from pathlib import Path
 
-from agents.policy_controller import PRETRAINED_DIR
-from fti_env.evaluation import evaluate
-from fti_env.suites import load_suite
+from fti.evaluation import evaluate
+from fti.suites import load_suite
 
 
 def candidates(run_root: Path) -> list[Path]:
@@ -30,7 +29,8 @@ def candidates(run_root: Path) -> list[Path]:
     return out
 
 
-def select(algo: str, run_root: Path, workers: int = 2) -> dict:
+def select(algo: str, run_root: Path, workers: int = 2, out_root: Path = Path("agents") / "pretrained") -> dict:
+    """Copy the best run (on dev) to ``out_root/<algo>/`` (under the working directory: the checkout's root)."""
     dev = load_suite("dev")
     rows = []
     for model in candidates(run_root):
@@ -44,7 +44,7 @@ def select(algo: str, run_root: Path, workers: int = 2) -> dict:
     best = max(rows, key=lambda r: r["dev_iqm"])
     src = Path(best["model"])
     run = src.parent.parent if src.parent.name == "best" else src.parent
-    dst = PRETRAINED_DIR / algo
+    dst = Path(out_root) / algo
     dst.mkdir(parents=True, exist_ok=True)
     shutil.copy(src, dst / "model.zip")
     shutil.copy(src.parent / "vecnormalize.pkl", dst / "vecnormalize.pkl")

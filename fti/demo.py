@@ -16,10 +16,10 @@ VIDEO_SCENARIO = "paper/fig11"
 
 
 def run_demo(out: Path, workers: int = 2, video: bool = True) -> None:
-    from fti_env.evaluation import evaluate, resolve_controller, write_results
-    from fti_env.leaderboard import markdown_table
-    from fti_env.plots import plot_results
-    from fti_env.suites import load_suite
+    from fti.evaluation import evaluate, resolve_controller, write_results
+    from fti.leaderboard import markdown_table
+    from fti.plots import plot_results
+    from fti.suites import load_suite
 
     out.mkdir(parents=True, exist_ok=True)
     suite = load_suite("paper")
@@ -34,7 +34,7 @@ def run_demo(out: Path, workers: int = 2, video: bool = True) -> None:
     for path in plot_results(paths, out / "figures", max_scenarios=7):
         print(f"wrote {path}")
     if video:
-        from fti_env.video import record_episode
+        from fti.video import record_episode
 
         try:
             path = out / "lee_buss-tuned__paper_fig11.mp4"

@@ -3,7 +3,7 @@
 Search set: ``n_scenarios`` draws from the training family ``random/train``
 (``numpy.random.default_rng(seed)``), each run with env seed 0; never the
 ``dev``, ``test`` or ``paper`` suites. Objective: the leaderboard's own score
-(:mod:`fti_env.score`, relative to pure impedance on the same scenario),
+(:mod:`fti.score`, relative to pure impedance on the same scenario),
 aggregated as the IQM over the search set. Search: ``n_candidates`` points of a
 scrambled Latin hypercube (``scipy.stats.qmc``, the same seed) over the
 controller's ``SEARCH_SPACE`` (log or linear per gain), always including the
@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import multiprocessing
+from pathlib import Path
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
@@ -29,7 +30,7 @@ TUNING_FAMILY = "random/train"
 
 
 def _search_set(n_scenarios: int, seed: int) -> list[dict]:
-    from fti_env.scenario import load_scenario
+    from fti_env.scenario_catalog import load_scenario
 
     fam = load_scenario(TUNING_FAMILY)
     rng = np.random.default_rng(seed)
@@ -38,9 +39,9 @@ def _search_set(n_scenarios: int, seed: int) -> list[dict]:
 
 def _episode(name: str, gains: dict | None, scenario_cfg: dict) -> dict:
     """Force RMSE and failure of one episode of ``name`` with ``gains`` (None: the score's reference)."""
-    from fti_env.evaluation import shared_env
-    from fti_env.metrics import trace_metrics
-    from fti_env.rollout import run_episode
+    from fti.evaluation import shared_env
+    from fti.metrics import trace_metrics
+    from fti.rollout import run_episode
     from fti_env.scenario import Scenario
 
     cls = CONTROLLERS[name]
@@ -52,7 +53,7 @@ def _episode(name: str, gains: dict | None, scenario_cfg: dict) -> dict:
 
 def _reference():
     from baselines.registry import make_controller
-    from fti_env.score import REFERENCE_CONTROLLER
+    from fti.score import REFERENCE_CONTROLLER
 
     return make_controller(REFERENCE_CONTROLLER)
 
@@ -66,11 +67,12 @@ def _to_gains(space: dict, unit: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> 
 
 
 def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds: int = 2, n_refine: int = 12,
-         seed: int = 42, workers: int = 1, progress: bool = True) -> dict:
-    """Run the search; returns the record written to configs/tuned/<name>.yaml."""
+         seed: int = 42, workers: int = 1, progress: bool = True,
+         out_dir: Path = Path("configs") / "tuned") -> dict:
+    """Run the search; returns the record written to ``out_dir/<name>.yaml``."""
     from tqdm import tqdm
 
-    from fti_env.score import SCORE_VERSION, aggregate, episode_score
+    from fti.score import SCORE_VERSION, aggregate, episode_score
 
     if name not in CONTROLLERS or not hasattr(CONTROLLERS[name], "SEARCH_SPACE"):
         tunable = sorted(n for n, c in CONTROLLERS.items() if hasattr(c, "SEARCH_SPACE"))
@@ -125,7 +127,7 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
     record = {
         "controller": name,
         "gains": best_gains,
-        "objective": f"IQM score (fti_env.score v{SCORE_VERSION}) over {n_scenarios} draws from {TUNING_FAMILY} "
+        "objective": f"IQM score (fti.score v{SCORE_VERSION}) over {n_scenarios} draws from {TUNING_FAMILY} "
                      f"(rng seed {seed}), env seed 0",
         "score_iqm": best_score,
         "default_preset_score_iqm": default_score,
@@ -134,5 +136,5 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
         "generated_by": f"fti tune {name} --n-scenarios {n_scenarios} --n-candidates {n_candidates} "
                         f"--refine-rounds {refine_rounds} --n-refine {n_refine} --seed {seed}",
     }
-    write_tuned_gains(name, record)
+    write_tuned_gains(name, record, out_dir)
     return record

@@ -21,11 +21,13 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from fti_env.scenario import CONFIG_DIR, Scenario, load_scenario, read_yaml
+from fti_env.config_files import config_path, read_yaml
+from fti_env.scenario import Scenario
+from fti_env.scenario_catalog import load_scenario
 from fti_env.scenario_family import ScenarioFamily
 from fti_env.validation import ConfigError, as_int, check_keys
 
-SUITE_DIR = CONFIG_DIR / "suites"
+SUITE_DIR = config_path("suites")
 
 
 @dataclass(frozen=True)

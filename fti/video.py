@@ -28,7 +28,7 @@ def record_episode(scenario, controller, path: str | Path, seed: int = 0, fps: i
     """Run one episode with rendering every 1/fps s and write it to ``path``; returns the Trace."""
     import gymnasium as gym
 
-    from fti_env.rollout import run_episode
+    from fti.rollout import run_episode
 
     env = gym.make("FTI/ForceTracking-v0", scenario=scenario, render_mode="rgb_array", width=width, height=height)
     frames: list[np.ndarray] = []

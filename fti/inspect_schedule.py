@@ -1,4 +1,4 @@
-"""What gains does a learned schedule choose? ``python -m agents.inspect_schedule ppo``.
+"""What gains does a learned schedule choose? ``python -m fti.inspect_schedule ppo``.
 
 Runs the policy on every scenario of the ``dev`` suite (seed 0) and prints, per
 scenario sorted by its initial k_e, the median scheduled k_f, b, k_v and the
@@ -14,8 +14,8 @@ import gymnasium as gym
 import numpy as np
 
 from agents.policy_controller import load_policy_controller
-from fti_env.rollout import run_episode
-from fti_env.suites import load_suite
+from fti.rollout import run_episode
+from fti.suites import load_suite
 
 
 def schedule_table(spec: str) -> list[tuple[float, float, float, float]]:

@@ -1,6 +1,6 @@
 """The normalized score, version ``SCORE_VERSION``; changing anything here changes it.
 
-Per episode, from the force RMSE over the contact phase (:mod:`fti_env.metrics`):
+Per episode, from the force RMSE over the contact phase (:mod:`fti.metrics`):
 
     score = 100 * (1 - force_rmse / force_rmse_ref),  clipped to [-100, 100]
 

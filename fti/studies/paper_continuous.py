@@ -82,7 +82,7 @@ x_dc(0) = x_d - x_e(0), and x_dc'(0) = 0. Note that this is not a rest state
 of either law (for pure impedance the spring k x_dc(0) = 20 N is unbalanced),
 so both start by pressing into the wall.
 
-Run ``python -m baselines.paper_continuous`` to print the table of numbers and
+Run ``python -m fti.studies.paper_continuous`` to print the table of numbers and
 write ``docs/figures/paper_fig5.png`` .. ``paper_fig11.png`` (``docs/paper_reproduction.md``).
 """
 
@@ -100,7 +100,8 @@ from scipy.linalg import expm
 from scipy.optimize import brentq
 
 from fti_env.motion import Motion
-from fti_env.scenario import Scenario, load_scenario
+from fti_env.scenario import Scenario
+from fti_env.scenario_catalog import load_scenario
 from fti_env.validation import ConfigError, as_float, choice, non_negative, positive
 from fti_env.wall_profile import WallProfile
 from fti_env.wall_stiffness import StiffnessSchedule
@@ -110,8 +111,8 @@ METHODS = ("exact", "radau")
 PAPER_CASES = ("fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11")
 CONTINUOUS_PROFILES = ("flat", "indent", "burr", "tilt", "sinusoid")
 K_GUARD_M = 1e-9  # k(t) is reported as NaN where |x_dc| < K_GUARD_M
-REPO_ROOT = Path(__file__).resolve().parents[1]
-FIGURE_DIR = REPO_ROOT / "docs" / "figures"
+
+FIGURE_DIR = Path("docs") / "figures"  # under the working directory (the checkout's docs when run from its root)
 _SWITCH_LOG_OFFSETS_S = 10.0 ** np.arange(-10.0, -3.4, 0.5)  # 1e-10 .. 3.2e-4 s after a k_e switch
 
 

@@ -78,9 +78,9 @@ def plot_metric_bars(rows: list[dict], metrics: list[str], path: str | Path, tit
 
 def plot_results(result_paths: list[str | Path], out: Path, max_scenarios: int = 12) -> list[Path]:
     """Episode figures (first seed, every controller overlaid) and a metric chart from results files."""
-    from fti_env.evaluation import load_traces
-    from fti_env.leaderboard import read_results
-    from fti_env.rollout import Trace
+    from fti.evaluation import load_traces
+    from fti.leaderboard import read_results
+    from fti.rollout import Trace
 
     results = [read_results(p) for p in result_paths]
     by_scenario: dict[str, dict] = {}
