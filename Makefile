@@ -5,14 +5,14 @@ FTI    := $(VENV)/bin/fti
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= egl
 
-.PHONY: demo test test-slow bench leaderboard tune paper stability pretrained clean
+.PHONY: demo test test-slow check-wheel bench leaderboard tune paper stability pretrained clean
 
 $(STAMP): pyproject.toml
 	python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	# the CPU wheel first, so no dependency pulls a multi-GB CUDA build of torch
 	$(PY) -m pip install -q torch==2.13.0
-	$(PY) -m pip install -q -e ".[test]"
+	$(PY) -m pip install -q -e ".[test,zoo,ray]"
 	touch $(STAMP)
 
 demo: $(STAMP)      ## the main job: paper suite, figures and a video in runs/demo/
@@ -23,6 +23,20 @@ test: $(STAMP)      ## the default test suite (no slow tests)
 
 test-slow: $(STAMP) ## training and long benchmark tests
 	$(PY) -m pytest -q -m slow
+
+WHEEL_DIR := $(abspath .build/wheel-check)
+check-wheel: $(STAMP) ## build the wheel, install it in a fresh venv, run the main job from outside the checkout
+	rm -rf $(WHEEL_DIR) && mkdir -p $(WHEEL_DIR)/outside
+	$(PY) -m build --outdir $(WHEEL_DIR)/dist . >/dev/null
+	python3 -m venv $(WHEEL_DIR)/venv
+	$(WHEEL_DIR)/venv/bin/pip install -q torch==2.13.0
+	$(WHEEL_DIR)/venv/bin/pip install -q $(WHEEL_DIR)/dist/*.whl
+	cd $(WHEEL_DIR)/outside && $(WHEEL_DIR)/venv/bin/python -c "import gymnasium as gym, fti; gym.make('FTI/ForceTracking-v0'); gym.make('FTI/GainTuning-v0'); print('wheel: envs ok')"
+	cd $(WHEEL_DIR)/outside && $(WHEEL_DIR)/venv/bin/fti demo --out $(WHEEL_DIR)/outside/demo
+	cd $(WHEEL_DIR)/outside && $(WHEEL_DIR)/venv/bin/fti eval --policy ppo --suite paper --quiet --out $(WHEEL_DIR)/outside/results/ppo.json
+	test -z "$$(find $(WHEEL_DIR)/venv/lib -newer $(WHEEL_DIR)/dist -path '*site-packages/fti*' -name '*.json' -o -newer $(WHEEL_DIR)/dist -path '*site-packages/fti*' -name '*.yaml' | grep -v dist-info)" \
+	  || (echo "check-wheel: a command wrote into the installed package" && exit 1)
+	@echo "check-wheel: ok"
 
 bench: $(STAMP)
 	$(FTI) bench
@@ -48,4 +62,4 @@ stability: $(STAMP) ## sampled-loop stability limit and the k_e sweep on the arm
 	$(PY) -m fti.studies.sampled_stability
 
 clean:
-	rm -rf runs .pytest_cache
+	rm -rf runs .pytest_cache .build
