@@ -1,6 +1,7 @@
-"""What a gain-scheduling agent sees and what its action means, shared by the
+"""The gain schedule of the Lee & Buss law: what a gain-scheduling agent sees, what its action
+means, and the one loop that applies it (:class:`GainScheduler`), shared by the
 ``FTI/GainTuning-v0`` env (training) and :mod:`agents.policy_controller`
-(evaluation), so a policy acts on exactly the features it was trained on.
+(evaluation), so a policy acts on exactly what it was trained on by construction.
 
 Action: ``Box(-1, 1, (3,))``, each gain on a log scale with the centre at a = 0
 (the ``tuned`` preset as frozen for v0) and the ends at a = -1 and a = +1:
@@ -39,7 +40,7 @@ from collections import deque
 
 import numpy as np
 
-from baselines.lee_buss import LeeBussGains
+from baselines.lee_buss import LeeBuss, LeeBussGains
 from fti_env.observation import IDX
 
 CENTRE = {"k_f": 5.07, "k_v_s": 1.16e-3, "b_n_s_per_m": 9.42e5}
@@ -118,3 +119,53 @@ class GainScheduleFeatures:
         self._f, self._e = [], []
         np.nan_to_num(o, copy=False, nan=0.0, posinf=1e6, neginf=-1e6)
         return np.clip(o, -1e6, 1e6)
+
+
+class GainScheduler:
+    """The Lee & Buss law at the control rate with its gains set once per decision.
+
+    One decision covers ``control_steps_per_decision`` control steps. Driven the same way
+    by the env (training) and by the policy controller (evaluation):
+
+    1. :meth:`reset` with the episode's first observation returns the first features;
+    2. per decision, :meth:`decide` applies an action (gains via :func:`action_to_gains`);
+    3. per control step, :meth:`act` maps the current observation to the env's action and
+       :meth:`observe` records the observation that step produced;
+    4. :meth:`features` closes the decision window and returns the next features.
+    """
+
+    def __init__(self, control_steps_per_decision: int):
+        self.n = int(control_steps_per_decision)
+        self.window = GainScheduleFeatures()
+        self.law = LeeBuss(action_to_gains(np.zeros(N_ACTIONS)))
+        self._action = None
+
+    def reset(self, obs: np.ndarray, dt_s: float, x_dc_scale_m: float) -> np.ndarray:
+        """Start an episode at the centre gains; the features of the first observation."""
+        self.law = LeeBuss(action_to_gains(np.zeros(N_ACTIONS)))
+        self.law.reset(dt_s, x_dc_scale_m)
+        self._action = None
+        self.window.reset(obs)
+        self.window.add(obs)
+        return self.features()
+
+    def decide(self, action) -> None:
+        """Apply one decision: the action's gains hold until the next one."""
+        self._action = action
+        self.law.set_gains(action_to_gains(action))
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        """The env's action (x_dc / x_dc_scale_m) for one control step."""
+        return self.law.act(obs)
+
+    def observe(self, obs: np.ndarray) -> None:
+        """Record the observation a control step produced."""
+        self.window.add(obs)
+
+    def features(self) -> np.ndarray:
+        """Close the decision window (with the action applied during it) and return the features."""
+        return self.window.features(self._action)
+
+    @property
+    def gains(self) -> LeeBussGains:
+        return self.law.gains

@@ -3,9 +3,12 @@
 ## Description
 
 Wraps ``FTI/ForceTracking-v0``: the Lee & Buss (2008) law
-(:class:`baselines.lee_buss.LeeBuss`) runs at the control rate (500 Hz) inside
+(:class:`baselines.lee_buss.LeeBuss`) runs at the scenario's control rate (``control_hz``, 500 Hz by default) inside
 each ``step``, and the agent chooses its gains once per decision, every
-``control_steps_per_decision`` control steps (default 10: a 50 Hz agent). The
+``control_steps_per_decision`` control steps (default 10): the decision rate
+``decision_hz = control_hz / control_steps_per_decision``, 50 Hz at 500 Hz. The
+loop is :class:`agents.gain_schedule.GainScheduler`, the one the policy
+controller runs at evaluation. The
 sampled-loop analysis (``docs/sampled_stability.md``) shows that the stable
 range of k0 k_f scales with the damping b over k_e T, so the agent sets b too.
 
@@ -53,8 +56,7 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
-from agents.gain_schedule import N_ACTIONS, N_FEATURES, GainScheduleFeatures, action_to_gains
-from baselines.lee_buss import LeeBuss
+from agents.gain_schedule import N_ACTIONS, N_FEATURES, GainScheduler
 from fti_env.validation import as_int
 
 TERMINAL_PENALTY = 50.0
@@ -70,7 +72,7 @@ class GainTuningEnv(gym.Env, EzPickle):
         self.n_inner = as_int("control_steps_per_decision", control_steps_per_decision, low=1)
         self.inner = gym.make("FTI/ForceTracking-v0", scenario=scenario, render_mode=render_mode).unwrapped
         self.render_mode = render_mode
-        self.features = GainScheduleFeatures()
+        self.schedule = GainScheduler(self.n_inner)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(N_ACTIONS,), dtype=np.float32)
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=(N_FEATURES,), dtype=np.float32)
 
@@ -78,30 +80,32 @@ class GainTuningEnv(gym.Env, EzPickle):
     def scenario(self):
         return self.inner.scenario
 
+    @property
+    def decision_hz(self) -> float:
+        """Decisions per second: the scenario's control rate over the control steps per decision."""
+        return self.scenario.control_hz / self.n_inner
+
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         # the inner env draws the scenario and sensor noise from its own RNG, seeded from ours
         obs, info = self.inner.reset(seed=int(self.np_random.integers(2**31 - 1)), options=options)
-        self.law = LeeBuss(action_to_gains(np.zeros(N_ACTIONS)))
-        self.law.reset(self.inner.dt, self.inner.x_dc_scale_m)
         self._obs = obs
         self._had_contact = False
-        self.features.reset(obs)
-        self.features.add(obs)
-        return self.features.features(), info
+        self.metadata = {**self.metadata, "render_fps": self.decision_hz}  # one frame per step
+        return self.schedule.reset(obs, self.inner.dt, self.inner.x_dc_scale_m), info
 
     def step(self, action):
         a = np.asarray(action, dtype=np.float64).reshape(-1)
         if a.shape != (N_ACTIONS,) or not np.all(np.isfinite(a)):
             raise ValueError(f"action: expected {N_ACTIONS} finite numbers, got {action!r}")
-        self.law.set_gains(action_to_gains(a))
+        self.schedule.decide(a)
         track = safety = contact = 0.0
         obs, n = self._obs, 0
         terminated = truncated = False
         info: dict = {}
         for _ in range(self.n_inner):
-            obs, _, terminated, truncated, info = self.inner.step(self.law.act(obs))
-            self.features.add(obs)
+            obs, _, terminated, truncated, info = self.inner.step(self.schedule.act(obs))
+            self.schedule.observe(obs)
             n += 1
             f, f_d = info["f_true_n"], info["f_d_n"]
             track -= min(abs(f_d - f) / f_d, 2.0)
@@ -115,8 +119,8 @@ class GainTuningEnv(gym.Env, EzPickle):
         self._obs = obs
         terms = {"reward_tracking": track / n, "reward_safety": safety / n, "reward_contact": contact / n,
                  "reward_terminal": -TERMINAL_PENALTY if terminated else 0.0}
-        info = {**info, **terms, "gains": self.law.gains.to_dict()}
-        return self.features.features(a), sum(terms.values()), terminated, truncated, info
+        info = {**info, **terms, "gains": self.schedule.gains.to_dict()}
+        return self.schedule.features(), sum(terms.values()), terminated, truncated, info
 
     def render(self):
         return self.inner.render()

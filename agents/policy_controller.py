@@ -18,8 +18,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from agents.gain_schedule import N_ACTIONS, N_FEATURES, GainScheduleFeatures, action_to_gains
-from baselines.lee_buss import LeeBuss
+from agents.gain_schedule import N_ACTIONS, N_FEATURES, GainScheduler
 from fti_env.validation import ConfigError
 
 PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
@@ -34,35 +33,32 @@ class PolicyController:
         self.normalizer = obs_normalizer
         self.n = int(control_steps_per_decision)
         self.label = label
-        self.features = GainScheduleFeatures()
-        self.law = LeeBuss(action_to_gains(np.zeros(N_ACTIONS)))
+        self.schedule = GainScheduler(self.n)
 
     def reset(self, dt_s: float, x_dc_scale_m: float) -> None:
-        self.law = LeeBuss(action_to_gains(np.zeros(N_ACTIONS)))
-        self.law.reset(dt_s, x_dc_scale_m)
+        self._dt_s, self._x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
         self._k = 0
-        self._action = None
 
-    def _decide(self) -> None:
-        feats = self.features.features(self._action)
+    def _decide(self, feats: np.ndarray) -> None:
         if self.normalizer is not None:
             feats = self.normalizer.normalize_obs(feats)
         action, _ = self.model.predict(feats, deterministic=True)
-        self._action = np.asarray(action, dtype=np.float32).reshape(-1)
-        self.law.set_gains(action_to_gains(self._action))
+        self.schedule.decide(np.asarray(action, dtype=np.float32).reshape(-1))
 
     def act(self, obs: np.ndarray) -> np.ndarray:
+        # the same call sequence as FTI/GainTuning-v0: reset -> (decide, n x (act, observe), features)
         if self._k == 0:
-            self.features.reset(obs)
-        self.features.add(obs)
-        if self._k % self.n == 0:
-            self._decide()
+            self._decide(self.schedule.reset(obs, self._dt_s, self._x_dc_scale_m))
+        else:
+            self.schedule.observe(obs)
+            if self._k % self.n == 0:
+                self._decide(self.schedule.features())
         self._k += 1
-        return self.law.act(obs)
+        return self.schedule.act(obs)
 
     def trace(self) -> dict[str, float]:
-        g = self.law.gains
-        return {**self.law.trace(), "k_f": g.k_f, "k_v_s": g.k_v_s, "b_n_s_per_m": g.b_n_s_per_m}
+        g = self.schedule.gains
+        return {**self.schedule.law.trace(), "k_f": g.k_f, "k_v_s": g.k_v_s, "b_n_s_per_m": g.b_n_s_per_m}
 
 
 def _policy_files(spec: str) -> tuple[Path, Path, Path]:

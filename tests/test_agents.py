@@ -57,6 +57,55 @@ def test_gain_env_reward_terms_and_decision_length():
         env.step(np.array([np.nan, 0, 0], np.float32))
 
 
+class _Replay:
+    """A stand-in policy: plays a fixed action sequence and records the features it was shown."""
+
+    def __init__(self, actions):
+        self.actions = list(actions)
+        self.seen = []
+
+    def predict(self, feats, deterministic=True):
+        self.seen.append(np.array(feats, copy=True))
+        return self.actions[min(len(self.seen), len(self.actions)) - 1], None  # then holds the last
+
+
+@pytest.mark.parametrize("n_per_decision, amplitude", [(1, 0.2), (7, 0.2), (7, 0.3)])  # the last one terminates
+def test_env_and_policy_controller_share_one_gain_schedule(n_per_decision, amplitude):
+    """The same decisions through FTI/GainTuning-v0 (training) and the policy controller on
+    ForceTracking-v0 (evaluation) give the same features and the same force, step for step."""
+    from agents.policy_controller import PolicyController
+    from fti.rollout import run_episode
+
+    n_dec = 40
+    actions = np.random.default_rng(3).uniform(-amplitude, amplitude, size=(n_dec + 1, 3)).astype(np.float32)
+    from fti_env.scenario_catalog import load_scenario
+
+    scenario = load_scenario("random/train").sample(np.random.default_rng(5))  # one concrete wall, noisy sensor
+    env = gym.make("FTI/GainTuning-v0", scenario=scenario.to_config(), control_steps_per_decision=n_per_decision)
+    obs, _ = env.reset(seed=11)
+    env_feats, env_force = [obs], []
+    for a in actions[:n_dec]:
+        obs, _, term, trunc, info = env.step(a)
+        env_feats.append(obs)
+        env_force.append(info["f_true_n"])
+        if term or trunc:  # a window cut short ends both runs at the same control step
+            break
+    n_dec = len(env_force)
+    inner_seed = int(np.random.default_rng(11).integers(2**31 - 1))  # how GainTuning seeds its inner env
+
+    replay = _Replay(actions)
+    ctrl = PolicyController(replay, None, n_per_decision, label="replay")
+    inner = gym.make("FTI/ForceTracking-v0", scenario=scenario.to_config())
+    trace = run_episode(inner, ctrl, seed=inner_seed, scenario=scenario)
+    n_seen = n_dec if term else n_dec + 1  # no decision follows a termination
+    assert len(replay.seen) >= n_seen
+    np.testing.assert_array_equal(np.array(replay.seen[:n_seen]), np.array(env_feats[:n_seen]))
+    # the force at the end of each decision window, as the env reported it
+    ends = np.minimum(np.arange(1, n_dec + 1) * n_per_decision, len(trace["f_true_n"]) - 1)
+    np.testing.assert_array_equal(trace["f_true_n"][ends], np.array(env_force))
+    np.testing.assert_array_equal(trace["ctrl_k_f"][ends[-1]], action_to_gains(actions[n_dec - 1]).k_f)
+
+
 def test_gain_env_is_deterministic_per_seed():
     def run(seed):
         env = gym.make("FTI/GainTuning-v0")
