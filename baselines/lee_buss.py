@@ -37,7 +37,7 @@ import numpy as np
 
 from baselines.controller import Controller, Gains, obs_value
 from baselines.impedance_filter import DISCRETIZATIONS, ImpedanceFilter
-from fti_env.validation import choice, non_negative, positive
+from fti_env.validation import ConfigError, choice, non_negative, positive
 
 K_GUARD_M = 1e-9
 
@@ -60,17 +60,46 @@ class LeeBussGains(Gains):
         choice("gains.discretization", self.discretization, DISCRETIZATIONS)
 
 
+# The paper's section 4 gains, (m, b, k0, k_f, k_v) = (1, 1e2, 1e3, 1e3, 26): the one home of these numbers
+# (the defaults of LeeBussGains; the studies and presets read them from here).
+PAPER_GAINS = LeeBussGains()
+
+
+def paper_wall_k_e_n_per_m() -> float:
+    """The paper's wall stiffness k_e (N/m), read from ``configs/scenarios/paper/fig6.yaml`` (1e4)."""
+    from fti_env.scenario_catalog import load_scenario
+
+    return load_scenario("paper/fig6").wall.stiffness.values_n_per_m[0]
+
+
+def sampled_equivalent_gains(gains: LeeBussGains, k_e_nominal_n_per_m: float) -> LeeBussGains:
+    """The paper's law with its derivative term moved into the damping: b' = b + k0 k_v k_e, k_v = 0.
+
+    In continuous time and in contact, de_f/dt = k_e x_dc' (flat wall, constant f_d), so
+    k0 k_v de_f/dt = k0 k_v k_e x_dc' is a damping term: the closed loop of (6)-(9) is that of
+    the filter m x'' + (b + k0 k_v k_e) x' = f - k0 k_f e_f (same poles, same e_ss, same
+    tau = 26 ms for the paper's gains). Sampled, that damping sits inside the exactly
+    discretized filter instead of acting through a measured, filtered, delayed derivative,
+    and the ZOH limit K < 2 b'/T becomes 1e10 < 2.6e11 at 500 Hz: stable. Exact only at
+    k_e = k_e_nominal (the wall's k_e is unknown); elsewhere tau scales with k_e,nominal/k_e.
+    """
+    if not isinstance(gains, LeeBussGains):
+        raise ConfigError(f"gains: expected LeeBussGains, got {type(gains).__name__}")
+    k_e = positive("k_e_nominal_n_per_m", k_e_nominal_n_per_m)
+    return gains.replace(b_n_s_per_m=gains.b_n_s_per_m + gains.k0_n_per_m * gains.k_v_s * k_e, k_v_s=0.0)
+
+
 class LeeBuss(Controller):
     name = "lee_buss"
     GAINS = LeeBussGains
     k_t = math.nan  # k(t) of the last step (N/m), NaN until then
     alpha = 0.0  # alpha = k_f e_f + k_v de_f/dt of the last step (N)
     PRESETS = {
-        "paper": LeeBussGains(),
+        "paper": PAPER_GAINS,
         # the paper's gains with k0 k_v de_f/dt moved into the damping at the paper's wall (k_e = 1e4 N/m):
         # b' = b + k0 k_v k_e, k_v = 0; same continuous-time poles and e_ss, stable when sampled
-        # (fti.studies.sampled_stability.sampled_equivalent_gains, docs/sampled_stability.md)
-        "paper_sampled": LeeBussGains(b_n_s_per_m=100.0 + 1.0e3 * 26.0 * 1.0e4, k_v_s=0.0),
+        # (docs/sampled_stability.md)
+        "paper_sampled": sampled_equivalent_gains(PAPER_GAINS, paper_wall_k_e_n_per_m()),
     }  # "tuned": configs/tuned/lee_buss.yaml, written by `fti tune lee_buss`
     SEARCH_SPACE: ClassVar[dict[str, tuple[float, float, str]]] = {
         # only (1 + k0 k_f) / b sets the sampled loop's speed while e_ss = f_d / (1 + k0 k_f):

@@ -3,19 +3,21 @@
 Derivation in fti/studies/sampled_stability.py; the numbers asserted here:
 ZOH, b = 100, k_e = 1e4, T = 2 ms, m = 1, k_v = 0: k0 k_f < k_e^-1 b beta (e^{bT} - 1)/(e^{bT} - 1 - bT) - 1 = 9.3446;
 Euler: k0 k_f < m (4 - 2 b T/m)/(k_e T^2) - 1 = 89; ZOH large b: 2b/(T - 2m/b)/k_e - 1 (3102.4 at b = 3e4).
+The rule 2b/(k_e T) against the limit on a dense sweep of beta T, built independently from scipy's expm.
 """
 
 import math
 
 import numpy as np
 import pytest
+from scipy.linalg import expm
 
-from baselines.lee_buss import LeeBuss, LeeBussGains
-from fti.studies.sampled_stability import (arm_scenario, classify_episode, closed_loop_matrix, dominant_pole_large_b,
-                                         filter_matrices, filter_matrices_formula, inner_loop_max_stable_k0kf,
-                                         k0kf_limit_formula, k0kf_limit_large_b, max_stable_k0kf, run_arm_episode,
-                                         sampled_equivalent_gains, simulate_ideal, spectral_radius, steps_to_exceed,
-                                         sweep_k_e_on_arm)
+from baselines.lee_buss import LeeBuss, LeeBussGains, sampled_equivalent_gains
+from fti.studies.inner_loop_model import inner_loop_max_stable_k0kf
+from fti.studies.sampled_loop import (closed_loop_matrix, dominant_pole_large_b, filter_matrices, k0kf_limit_formula,
+                                      k0kf_limit_large_b, max_stable_k0kf, simulate_ideal, spectral_radius,
+                                      steps_to_exceed, zoh_limit_ratio, zoh_limit_ratio_peak)
+from fti.studies.sampled_stability import arm_scenario, classify_episode, run_arm_episode, sweep_k_e_on_arm
 from fti_env.validation import ConfigError
 
 T = 0.002
@@ -26,13 +28,69 @@ def _gains(k0kf, b=100.0, disc="zoh", k_v_s=0.0):
     return LeeBussGains(b_n_s_per_m=b, k_f=k0kf / 1.0e3, k_v_s=k_v_s, discretization=disc)
 
 
-@pytest.mark.parametrize("disc", ["zoh", "euler"])
+def _expm_filter(m, b, t):
+    """(Phi, Gamma) of m x'' + b x' = w over t with w held, from scipy's matrix exponential."""
+    aug = np.zeros((3, 3))
+    aug[0, 1], aug[1, 1], aug[1, 2] = 1.0, -b / m, 1.0 / m
+    e = expm(aug * t)
+    return e[:2, :2], e[:2, 2]
+
+
 @pytest.mark.parametrize("b", [100.0, 1.0e3, 3.0e4])
-def test_filter_matrices_are_the_implemented_update(disc, b):
-    phi, gam = filter_matrices(1.0, b, T, disc)
-    phi_f, gam_f = filter_matrices_formula(1.0, b, T, disc)
-    np.testing.assert_allclose(phi, phi_f, rtol=1e-12, atol=1e-18)
-    np.testing.assert_allclose(gam, gam_f, rtol=1e-12, atol=1e-18)
+def test_filter_matrices_probed_from_the_controller_are_expm(b):
+    phi, gam = filter_matrices(1.0, b, T, "zoh")
+    phi_x, gam_x = _expm_filter(1.0, b, T)
+    np.testing.assert_allclose(phi, phi_x, rtol=1e-10, atol=1e-16)
+    np.testing.assert_allclose(gam, gam_x, rtol=1e-10, atol=1e-18)
+
+
+def _independent_limit_ratio(beta_t, m=1.0, t=T):
+    """(1 + k0 k_f)_max k_e T / (2 b) from the eigenvalues of the (x_dc, x_dc') loop built here from expm.
+
+    k_v = 0: w_n = f_n - k0 k_f e_n; in deviations from the equilibrium f = k_e (x_d - x_e - x_dc) gives
+    w = -(1 + k0 k_f) k_e dx = -K dx, so s_n+1 = (Phi - Gamma K [1, 0]) s_n. K_max by bisection on the
+    spectral radius (the stable set in K is an interval from 0, the loop at K -> 0 being the filter alone).
+    """
+    b = beta_t * m / t
+    phi, gam = _expm_filter(m, b, t)
+
+    def rho(big_k):
+        return np.max(np.abs(np.linalg.eigvals(phi - np.outer(gam, [big_k, 0.0]))))
+
+    lo, hi = 1e-9 * b / t, 1.0 * b / t
+    while rho(hi) < 1.0:
+        lo, hi = hi, 2.0 * hi
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if rho(mid) < 1.0 else (lo, mid)
+    return lo / (2.0 * b / t)
+
+
+def test_rule_of_thumb_ratio_on_a_dense_beta_t_sweep_through_its_worst_point():
+    """The docs' claim: (1 + k0 k_f)_max = R(beta T) * 2b/(k_e T) with 1 <= R <= 2.0496, worst at beta T = 3.7208.
+
+    Hand check of the worst point: at x = 3.72, e^x = 41.26, the complex-pair bound x (e^x - 1)/(2 (e^x - 1 - x))
+    = 3.72 * 40.26 / 73.08 = 2.049 and the real-pole bound 1/(1 - 2 tanh(1.86)/3.72) = 1/(1 - 0.5123) = 2.050.
+    """
+    x_star, r_star = zoh_limit_ratio_peak()
+    assert x_star == pytest.approx(3.72, abs=0.01) and r_star == pytest.approx(2.05, abs=0.002)
+    xs = np.unique(np.concatenate([np.geomspace(0.02, 200.0, 90), np.linspace(3.5, 3.95, 46), [x_star]]))
+    ratios = np.array([_independent_limit_ratio(x) for x in xs])
+    np.testing.assert_allclose([zoh_limit_ratio(x) for x in xs], ratios, rtol=1e-7)
+    assert np.all(ratios >= 1.0) and np.all(ratios <= r_star * (1.0 + 1e-8))  # the rule is safe everywhere
+    assert xs[np.argmax(ratios)] == pytest.approx(x_star, abs=0.01)  # grid step near the peak: 0.01
+    assert ratios.max() == pytest.approx(r_star, rel=1e-4)
+    # the two ends: 1 + x/6 for small x, 1 + 2/x for large x (series of the two closed forms)
+    assert ratios[0] == pytest.approx(1.0 + 0.02 / 6.0, rel=1e-4)
+    assert ratios[-1] == pytest.approx(1.0 + 2.0 / 200.0, rel=1e-3)
+    # off by more than 1.5 between beta T = 2.149 and 5.969 (docs), e.g. b = 1860 N s/m at 2 ms
+    inside = (xs > 2.16) & (xs < 5.96)
+    assert np.all(ratios[inside] > 1.5) and np.all(ratios[(xs < 2.14) | (xs > 5.98)] < 1.5)
+    b = x_star / T  # 1860 N s/m; in k0 k_f at k_e = 1e4: the exact limit 380 against the rule's 185
+    expected = r_star * 2.0 * b / (K_E * T) - 1.0  # 2.0496 * 2 * 1860.4 / 20 - 1 = 380.3
+    assert k0kf_limit_formula(b, K_E, T) == pytest.approx(expected, rel=1e-8)
+    assert max_stable_k0kf(b, K_E, T) == pytest.approx(expected, rel=1e-8)
+    assert k0kf_limit_large_b(b, K_E, T) == pytest.approx(2.0 * b / (K_E * T) - 1.0, rel=1e-12)  # 185.0
 
 
 def test_design_limits_at_b_100():
@@ -70,11 +128,8 @@ def test_large_b_closed_form_and_dominant_pole():
 
 
 def test_zoh_limit_grows_in_proportion_with_b():
-    bs = [1e2, 3e2, 1e3, 3e3, 1e4, 3e4, 1e5]
-    lims = [max_stable_k0kf(b, K_E, T, "zoh") for b in bs]
-    ratio = [(1.0 + lim) * K_E * T / (2.0 * b) for lim, b in zip(lims, bs)]  # K_max / (2b/T)
-    assert all(1.0 <= r < 1.5 for r in ratio)
-    assert lims[-1] / lims[-3] == pytest.approx(10.0, rel=0.1)  # b from 1e4 to 1e5
+    # R(beta T) -> 1 for large beta T, so the limit grows like 2b/(k_e T): from b = 1e4 to 1e5 by about 10
+    assert max_stable_k0kf(1e5, K_E, T) / max_stable_k0kf(1e4, K_E, T) == pytest.approx(10.0, rel=0.1)
 
 
 def test_paper_gains_unstable_at_500_hz_and_1_khz():
