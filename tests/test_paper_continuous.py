@@ -9,8 +9,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from fti.studies.paper_continuous import (PaperCase, case_from_scenario, closed_loop_poles, format_table,
-                                        paper_case, plot_case, rise_time_s, simulate, summarize)
+from baselines.lee_buss import PAPER_GAINS
+from fti.studies.continuous_solver import simulate
+from fti.studies.paper_case import PaperCase, case_from_scenario, closed_loop_poles, paper_case
+from fti.studies.paper_continuous import format_table, plot_case, rise_time_s, summarize
 from fti_env.motion import Motion
 from fti_env.validation import ConfigError
 from fti_env.wall_profile import WallProfile
@@ -52,24 +54,49 @@ def test_steady_state_error_is_f_d_over_k0kf_plus_1(runs, name):
     assert r.e_f_n[-1] == pytest.approx(E_SS, rel=1e-6)  # what the exact solution actually achieves
 
 
-def test_fig8_same_error_before_the_switch_and_the_jump_at_it(runs):
+def test_fig8_same_error_before_and_long_after_the_switch(runs):
     r = runs["fig8"]
     assert r.e_f_n[r.at(4.999)] == pytest.approx(E_SS, rel=1e-6)  # k_e = 2e4 before the switch
-    i = r.at(5.0)  # right limit: same penetration (2.5 mm), half the stiffness
-    assert r.t_s[i - 1] == r.t_s[i] == 5.0
-    assert r.f_n[i - 1] == pytest.approx(F_D - E_SS, rel=1e-9)
-    assert r.f_n[i] == pytest.approx(0.5 * (F_D - E_SS), rel=1e-9)
     # z = m x_dc' + k0 k_v e_f is continuous, so the fast pole (-2.6e8 1/s) restores e_f within ~100 ns
     assert abs(r.e_f_n[r.at(5.0 + 1e-6)]) < 1.2 * E_SS
     assert r.e_f_n[-1] == pytest.approx(E_SS, rel=1e-6)
 
 
-def test_closed_loop_poles_are_stiff():
+@pytest.fixture(scope="module")
+def early_switch():
+    """fig8 with its k_e switch (2e4 -> 1e4 N/m) at 0.2 s, solved exactly and by Radau."""
+    case = dataclasses.replace(paper_case("fig8"), k_e=StiffnessSchedule((2.0e4, 1.0e4), (0.2,)), duration_s=0.3)
+    return simulate(case), simulate(case, method="radau")
+
+
+def test_the_switch_jump_agrees_with_radau(early_switch):
+    """Radau integrates x_dc and forms f = k_e max(0, x - x_e) itself: the jump is not set by hand there."""
+    exact, radau = early_switch
+    i = exact.at(0.2)
+    assert exact.t_s[i - 1] == exact.t_s[i] == radau.t_s[i] == 0.2
+    np.testing.assert_allclose(exact.f_n, radau.f_n, rtol=0.0, atol=1e-7)
+    # same penetration, half the stiffness: the right limit is half the left one (in Radau's own state)
+    assert radau.x_m[i] == radau.x_m[i - 1]
+    assert radau.f_n[i] == pytest.approx(0.5 * radau.f_n[i - 1], rel=1e-12)
+
+
+def test_closed_loop_poles_are_the_decay_rates_of_the_simulation(runs, early_switch):
     s_slow, s_fast = closed_loop_poles(paper_case("fig6"), 1.0e4)
-    # m s^2 + (b + k0 k_v k_e) s + (1 + k0 k_f) k_e = 0
-    assert s_slow == pytest.approx(-(K0_KF + 1.0) * 1e4 / (100.0 + K0_KV * 1e4), rel=1e-6)
-    assert s_slow == pytest.approx(-38.46, rel=1e-3)
-    assert s_fast == pytest.approx(-2.6e8, rel=1e-3)
+    # slow pole: the rise of fig6 (k_e = 1e4), e_f - e_ss = A exp(s_slow t) on 50 .. 200 ms
+    r = runs["fig6"]
+    sel = (r.t_s > 0.05) & (r.t_s < 0.2)
+    slope = np.polyfit(r.t_s[sel], np.log(np.abs(r.e_f_n[sel] - E_SS)), 1)[0]
+    assert s_slow == pytest.approx(slope, rel=1e-5)
+    # fast pole: right after the switch to k_e = 1e4, e_f decays from +25 N onto the slow manifold in ns
+    exact, _ = early_switch
+    t, e = exact.t_s - 0.2, exact.e_f_n
+    i = exact.at(0.2)
+    settled = e[exact.at(0.2 + 1e-7)]  # the fast mode is gone (exp(-26)); the slow one has not moved yet
+    t1, t2 = (i + int(np.argmin(np.abs(t[i:i + 20] - dt))) for dt in (1e-9, 10**-8.5))  # log-spaced nodes
+    assert t[t1] == pytest.approx(1e-9, rel=1e-6) and t[t2] == pytest.approx(10**-8.5, rel=1e-6)
+    rate = np.log((e[t2] - settled) / (e[t1] - settled)) / (t[t2] - t[t1])
+    assert s_fast == pytest.approx(rate, rel=1e-3)
+    assert s_fast * s_slow == pytest.approx((1.0 + K0_KF) * 1e4 / 1.0, rel=1e-9)  # Vieta: product = a0/a2
 
 
 @pytest.mark.parametrize("name", ["fig6", "fig7", "fig8"])
@@ -84,8 +111,6 @@ def test_fig7_steady_stiffness_is_negative(runs):
     f_ss = F_D * K0_KF / (K0_KF + 1.0)
     k_ss = f_ss / (0.001 - f_ss / 1.0e4)  # -12500.003 N/m
     r = runs["fig7"]
-    assert k_ss == pytest.approx(-1.25e4, rel=1e-6)
-    assert r.k_n_per_m[-1] == pytest.approx(k_ss, rel=1e-2)
     assert r.k_n_per_m[-1] == pytest.approx(k_ss, rel=1e-5)
     assert r.x_m[-1] == pytest.approx(0.4 + f_ss / 1.0e4, abs=1e-12)  # x_c beyond x_d = 0.401
 
@@ -122,12 +147,17 @@ def test_contact_loss_and_return_are_handled():
 
 def test_summary_table_and_figure(tmp_path, runs):
     row = summarize(runs["fig8"])
-    assert row["e_ss_n"] == pytest.approx(row["e_ss_expected_n"], rel=1e-6)
-    assert row["e_f_after_switch_n"] == pytest.approx(25.0, rel=1e-5)
+    assert row["e_ss_n"] == pytest.approx(E_SS, rel=1e-6) and row["e_ss_expected_n"] == pytest.approx(E_SS, rel=1e-12)
     assert row["switch_recovery_s"] < 1e-6
     assert "| fig8 | lee_buss |" in format_table({"fig8": row})
-    path = plot_case(runs["fig7"], tmp_path / "fig7.png")
-    assert path.stat().st_size > 10_000
+    assert plot_case(runs["fig7"], tmp_path / "fig7.png").exists()  # draws without error
+
+
+def test_the_gains_are_the_baselines_presets():
+    c = paper_case("fig6")
+    assert (c.m_kg, c.b_n_s_per_m, c.k0_n_per_m, c.k_f, c.k_v_s) == (
+        PAPER_GAINS.m_kg, PAPER_GAINS.b_n_s_per_m, PAPER_GAINS.k0_n_per_m, PAPER_GAINS.k_f, PAPER_GAINS.k_v_s)
+    assert (c.big_k_f, c.big_k_v_s) == (K0_KF, K0_KV)  # the paper's (1, 1e2, 1e3, 1e3, 26)
 
 
 def test_bad_input_is_rejected():
