@@ -82,7 +82,7 @@ class PaperCase:
     x_d_m: float
     k_e: StiffnessSchedule
     x_e_m: float = 0.4
-    profile: WallProfile = dataclasses.field(default_factory=WallProfile)
+    profile: WallProfile = dataclasses.field(default_factory=lambda: WallProfile.from_config({"kind": "flat"}))
     motion: Motion = dataclasses.field(default_factory=Motion)
     f_d_n: float = 50.0
     law: str = "lee_buss"
