@@ -75,39 +75,62 @@ def cmd_eval(args) -> int:
     from fti.suites import Suite, load_suite
     from fti_env.scenario import Scenario
     from fti_env.scenario_catalog import load_scenario
+    from fti_env.validation import ConfigError
 
-    spec = f"policy:{args.policy}" if args.policy else args.controller
-    if not spec:
-        raise SystemExit("fti eval: give a controller (e.g. lee_buss:tuned) or --policy ppo")
+    if args.policy and args.controller:
+        raise ConfigError("give either a controller or --policy, not both")
+    specs = [f"policy:{p}" for p in args.policy] if args.policy else ([args.controller] if args.controller else [])
+    if not specs:
+        raise ConfigError("give a controller (e.g. lee_buss:tuned) or --policy ppo")
+    if len(specs) > 1 and not args.method:
+        raise ConfigError(f"--method: several policies ({len(specs)}) are the training runs of one method; "
+                          "name it, e.g. --method ppo")
+    if args.method and len(specs) == 1:
+        raise ConfigError("--method: labels a method of several training runs; give them all with --policy")
     if args.scenario:
         scs = [load_scenario(p) for p in args.scenario]
         bad = [p for p, s in zip(args.scenario, scs) if not isinstance(s, Scenario)]
         if bad:
-            raise SystemExit(f"fti eval: {bad} are scenario families; give concrete scenario files")
+            raise ConfigError(f"--scenario: {bad} are scenario families; give concrete scenario files")
         suite = Suite(name="custom:" + ",".join(s.name for s in scs), version=1, scenarios=tuple(scs),
                       seeds=tuple(args.seeds or [0]))
     else:
         suite = load_suite(args.suite)
-    results, traces = evaluate(spec, suite, seeds=args.seeds, workers=args.workers, progress=not args.quiet)
-    out = Path(args.out or f"runs/results/{_slug(spec)}__{suite.name}.json")
+    results, traces = evaluate(specs if len(specs) > 1 else specs[0], suite, seeds=args.seeds,
+                               workers=args.workers, progress=not args.quiet, label=args.method)
+    out = Path(args.out or f"runs/results/{_slug(results['controller'])}__{_slug(suite.name)}.json")
     write_results(results, traces, out)
     print(markdown_table([results]))
     print(f"wrote {out}")
     return 0
 
 
+LEADERBOARD_HEADER = """# fti leaderboard
+
+Produced by `make leaderboard` (`fti eval` of every baseline and shipped policy on each suite, then
+`fti leaderboard`); definitions in [docs/benchmark.md](docs/benchmark.md). Per episode, score =
+100 (1 - RMS(f - f_d) / RMS(f_d)) over the whole episode: **100 = zero force error, 0 = applies no force**,
+floor -100, a failed episode at the floor. Ranked by the mean over scenarios of the seed-mean score with a
+95% bootstrap CI (scenarios resampled, seeds nested); `failed` is the fraction of failed episodes with its
+Wilson 95% CI; IQM (secondary) is over the scenario means. Scenarios without sensor noise run once. Metric
+columns: mean over scenarios of the seed-mean, "(k n/a)" = k episodes without a value. Results are ranked
+together only when their suite content hash (scenarios, seeds, score and metric versions) agrees.
+
+"""
+
+
 def cmd_leaderboard(args) -> int:
     from fti.leaderboard import read_results, render
+    from fti_env.validation import ConfigError
 
     files = [Path(p) for p in args.results]
     paths = [q for p in files for q in (sorted(p.glob("*.json")) if p.is_dir() else [p])]
+    if not paths:
+        raise ConfigError(f"results: no results JSON files in {[str(p) for p in files]}")
     text = render([read_results(p) for p in paths])
     print(text)
     if args.out:
-        header = ("# fti leaderboard\n\nRanked by IQM of the per-episode score (0 = pure impedance, 100 = zero "
-                  "force error, failures -100) with a 95% bootstrap CI; metric columns are IQMs over episodes, "
-                  "`failed` the fraction of failed episodes. Produced by `make leaderboard`.\n\n")
-        Path(args.out).write_text(header + text)
+        Path(args.out).write_text(LEADERBOARD_HEADER + text)
         print(f"wrote {args.out}")
     return 0
 
@@ -116,9 +139,11 @@ def cmd_compare(args) -> int:
     from fti.leaderboard import paired_comparison, read_results
 
     r = paired_comparison(read_results(args.a), read_results(args.b))
-    print(f"{r['a']} - {r['b']} on {r['suite']}, paired over {r['n']} episodes: mean score difference "
-          f"{r['mean_difference']:+.2f} [95% CI {r['ci_low']:+.2f}, {r['ci_high']:+.2f}]; "
-          f"{r['a']} better on {r['a_better']}, worse on {r['b_better']}, ties {r['ties']}")
+    print(f"{r['a']} - {r['b']} on {r['suite']} (hash {r['suite_hash']}), paired over {r['n_scenarios']} "
+          f"scenarios: mean score difference {r['mean_difference']:+.2f} [95% CI {r['ci_low']:+.2f}, "
+          f"{r['ci_high']:+.2f}]; probability of improvement P({r['a']} > {r['b']}) = "
+          f"{r['probability_of_improvement']:.2f} [95% CI {r['poi_ci_low']:.2f}, {r['poi_ci_high']:.2f}]; "
+          f"{r['a']} better on {r['a_better']} scenarios, worse on {r['b_better']}, ties {r['ties']}")
     return 0
 
 
@@ -146,8 +171,8 @@ def cmd_tune(args) -> int:
         rec = tune(name, n_scenarios=args.n_scenarios, n_candidates=args.n_candidates,
                    refine_rounds=args.refine_rounds, n_refine=args.n_refine, seed=args.seed, workers=args.workers,
                    out_dir=Path(args.out_dir))
-        print(f"{name}: score IQM {rec['score_iqm']['iqm']:.1f} (default preset "
-              f"{rec['default_preset_score_iqm']['iqm']:.1f}); gains {rec['gains']}")
+        print(f"{name}: score {rec['score']['mean']:.1f} (default preset "
+              f"{rec['default_preset_score']['mean']:.1f}); gains {rec['gains']}")
     return 0
 
 
@@ -200,7 +225,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("eval", help="evaluate a controller or policy on a suite; write results JSON")
     s.add_argument("controller", nargs="?", help=_controller_help())
-    s.add_argument("--policy", help="a learned policy: ppo, sac, or a path to a policy .zip")
+    s.add_argument("--policy", nargs="+", help="a learned policy: ppo, sac (shipped), or a policy .zip; several "
+                   ".zip files = the training runs of one method (with --method)")
+    s.add_argument("--method", help="the name of a method evaluated as all its training runs (--policy A B ...)")
     s.add_argument("--suite", default="paper", help="paper, dev, test, or a suite YAML path")
     s.add_argument("--scenario", nargs="+", help="scenario YAML files (instead of --suite)")
     s.add_argument("--seeds", type=int, nargs="+", help="env seeds (default: the suite's)")
@@ -214,7 +241,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--out", help="write the Markdown here (e.g. LEADERBOARD.md)")
     s.set_defaults(func=cmd_leaderboard)
 
-    s = sub.add_parser("compare", help="paired per-episode score difference of two results files (same suite)")
+    s = sub.add_parser("compare", help="two results files of one suite: paired score difference by scenario and "
+                       "the probability of improvement")
     s.add_argument("a")
     s.add_argument("b")
     s.set_defaults(func=cmd_compare)
@@ -263,6 +291,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--run-dir", help="default runs/<algo>/<id>")
     s.add_argument("--resume", action="store_true", help="continue from the run's last checkpoint")
     s.add_argument("--no-progress", action="store_true")
+    s.add_argument("--track", action="store_true", help="mirror the run to Weights & Biases (needs wandb)")
     s.set_defaults(func=cmd_train)
     return p
 

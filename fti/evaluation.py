@@ -1,19 +1,39 @@
-"""``fti eval``: run a controller on a suite for N seeds, score it, write results.
+"""``fti eval``: run a controller (or every training run of a learned method) on a suite, score it, write results.
 
-Every episode is run twice: the controller, and the score's reference
-(``pure_impedance:paper``) on the same scenario and seed (:mod:`fti.score`).
-Episodes run in a local process pool with ``workers > 1`` (each worker builds
-its own env), else in this process. The results JSON holds the controller,
-the suite and its version, the score version, per-episode metrics and scores,
-the aggregate IQM and 95% CI, software versions and the git commit; it is
-written atomically (temporary file + ``os.replace``), so an interrupted run
-leaves no half-written file. Traces go beside it as ``<name>.traces.npz``.
+The plan (:func:`episode_plan`): every scenario of the suite with every env
+seed, except a *deterministic* scenario (:func:`fti.suites.is_deterministic`:
+no sensor noise, the env's only randomness), which runs once, with the first
+seed, since its seeds would be bit-identical copies. Each episode is scored
+on its own trace and scenario alone (:mod:`fti.score`, no reference run).
+
+The seam: :func:`run_jobs` runs a list of (controller spec, scenario config,
+seed) jobs and returns one record per episode, in job order: in this process,
+or in a local process pool with ``workers > 1`` (each worker builds its own
+env). :func:`evaluate` builds the jobs and the results dict from the records.
+
+A learned *method* is evaluated as all of its training runs at once
+(``controller_specs`` with several entries, e.g. one ``policy:<path>`` per
+training seed): each run plays the whole plan, its episodes carry ``run`` (the
+index into ``runs``), the headline aggregates every run's episodes (a scenario's
+mean is over runs and seeds) and ``aggregate.runs`` gives each run's own
+headline with the spread across runs. A shipped pretrained policy
+(``policy:ppo``) is one run and is labelled ``"kind": "pretrained"``.
+
+Results (:func:`write_results`): strict JSON (no NaN or Infinity literals; a
+missing value is ``null``), with the suite's content hash, the score and
+metric versions, per-episode metrics and scores, the aggregates, software
+versions and the git commit; beside it ``<name>.episodes.csv`` (one tidy row
+per episode) and ``<name>.traces.npz``. All are written to temporary files
+first and moved into place together, results JSON last, mode 0644.
 """
 
 from __future__ import annotations
 
+import csv
 import datetime
+import io
 import json
+import math
 import multiprocessing
 import os
 import platform
@@ -27,13 +47,13 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 
-from fti.metrics import METRIC_NAMES, trace_metrics
+from fti.metrics import METRIC_NAMES, METRICS_VERSION, trace_metrics
 from fti.rollout import run_episode
+from fti.score import SCORE_VERSION, aggregate, episode_score, reference_rms_n
+from fti.suites import Suite, is_deterministic, suite_hash
 from fti_env.scenario import Scenario
-from fti.score import REFERENCE_CONTROLLER, SCORE_VERSION, aggregate, episode_score, iqm
-from fti.suites import Suite
 
-RESULTS_FORMAT = 1
+RESULTS_FORMAT = 2
 _ENV = None
 
 
@@ -51,6 +71,15 @@ def resolve_controller(spec: str):
     return make_controller(spec)
 
 
+def controller_kind(spec: str) -> str:
+    """``pretrained`` for a shipped policy (``policy:ppo``), ``policy`` for a policy file, else ``controller``."""
+    if not spec.startswith("policy:"):
+        return "controller"
+    from agents.policy_controller import ALGOS
+
+    return "pretrained" if spec[len("policy:"):] in ALGOS else "policy"
+
+
 def shared_env():
     """One ForceTracking env per process, reused for every episode (scenarios are swapped at reset)."""
     global _ENV
@@ -61,23 +90,41 @@ def shared_env():
     return _ENV
 
 
-def run_one(controller_spec: str, scenario_cfg: dict, seed: int, with_reference: bool = True) -> dict:
+def run_one(controller_spec: str, scenario_cfg: dict, seed: int) -> dict:
     """One scored episode (picklable in and out, for the process pool)."""
     scenario = Scenario.from_config(scenario_cfg, source=scenario_cfg.get("name", "scenario"))
-    env = shared_env()
-    trace = run_episode(env, resolve_controller(controller_spec), seed=seed, scenario=scenario)
+    trace = run_episode(shared_env(), resolve_controller(controller_spec), seed=seed, scenario=scenario)
     m = trace_metrics(trace, scenario)
-    out = {"scenario": scenario.name, "seed": seed, "metrics": m, "termination_reason": trace.termination_reason,
-           "trace": {k: v.astype(np.float32) for k, v in trace.signals.items()}}
-    if with_reference:
-        if controller_spec == REFERENCE_CONTROLLER:
-            ref = m["force_rmse"]
-        else:
-            ref = trace_metrics(run_episode(env, resolve_controller(REFERENCE_CONTROLLER), seed=seed,
-                                            scenario=scenario), scenario)["force_rmse"]
-        out["force_rmse_ref"] = ref
-        out["score"] = episode_score(m["force_rmse"], ref, m["failed"])
-    return out
+    return {"scenario": scenario.name, "seed": seed, "controller": controller_spec,
+            "score": episode_score(m["force_rmse"], reference_rms_n(scenario), m["failed"]),
+            "metrics": m, "termination_reason": trace.termination_reason,
+            "trace": {k: v.astype(np.float32) for k, v in trace.signals.items()}}
+
+
+def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool = False,
+             desc: str = "episodes") -> list[dict]:
+    """Run (controller spec, scenario config, seed) jobs; one :func:`run_one` record per job, in job order."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(jobs), desc=desc, disable=not progress, unit="ep")
+    records = []
+    if workers > 1 and len(jobs) > 1:
+        # spawn, not fork: a forked child of a process that has loaded torch (learned policies) can deadlock
+        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+            for rec in pool.map(run_one, *zip(*jobs)):
+                records.append(rec)
+                bar.update()
+    else:
+        for job in jobs:
+            records.append(run_one(*job))
+            bar.update()
+    bar.close()
+    return records
+
+
+def episode_plan(suite: Suite, seeds: list[int]) -> list[tuple[Scenario, int]]:
+    """(scenario, seed) pairs: every seed for a scenario with randomness, the first seed only otherwise."""
+    return [(sc, seed) for sc in suite.scenarios for seed in (seeds if not is_deterministic(sc) else seeds[:1])]
 
 
 def software_versions() -> dict:
@@ -101,45 +148,79 @@ def git_commit() -> str | None:
         return None
 
 
-def evaluate(controller_spec: str, suite: Suite, seeds: list[int] | None = None, workers: int = 1,
-             progress: bool = True) -> tuple[dict, list[dict]]:
-    """Run and score every (scenario, seed); returns (results dict, traces per episode)."""
-    resolve_controller(controller_spec)  # fail fast on a bad name or policy file
-    seeds = list(suite.seeds if seeds is None else seeds)
-    jobs = [(controller_spec, sc.to_config(), seed) for sc in suite.scenarios for seed in seeds]
-    t0 = time.perf_counter()
-    from tqdm import tqdm
-
-    bar = tqdm(total=len(jobs), desc=f"{controller_spec} on {suite.name}", disable=not progress, unit="ep")
-    episodes = []
-    if workers > 1:
-        # spawn, not fork: a forked child of a process that has loaded torch (learned policies) can deadlock
-        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-            for ep in pool.map(run_one, *zip(*jobs)):
-                episodes.append(ep)
-                bar.update()
-    else:
-        for job in jobs:
-            episodes.append(run_one(*job))
-            bar.update()
-    bar.close()
-    traces = [ep.pop("trace") for ep in episodes]
-    scores = [ep["score"] for ep in episodes]
-    summary = {}
+def metric_summary(episodes: list[dict]) -> dict:
+    """Per metric: the mean over scenarios of the scenario's mean over its non-missing episodes, and how
+    many episodes had no value (``n_missing``); ``value`` is ``None`` when no episode had one."""
+    out = {}
     for name in METRIC_NAMES:
-        vals = np.array([float(ep["metrics"][name]) for ep in episodes], dtype=float)
-        vals = vals[np.isfinite(vals)]
-        summary[name] = iqm(vals) if vals.size else None
-    summary["failed"] = float(np.mean([ep["metrics"]["failed"] for ep in episodes]))
+        by_scenario: dict[str, list[float]] = {}
+        missing = 0
+        for ep in episodes:
+            v = ep["metrics"][name]
+            if v is None:
+                missing += 1
+            else:
+                by_scenario.setdefault(ep["scenario"], []).append(float(v))
+        means = [float(np.mean(v)) for v in by_scenario.values()]
+        out[name] = {"value": float(np.mean(means)) if means else None, "n_missing": missing}
+    return out
+
+
+def summarize(episodes: list[dict], runs: list[str]) -> dict:
+    """The results' ``aggregate``: the score summary, the metric summary and, per training run, its headline."""
+    score = aggregate([e["scenario"] for e in episodes], [e["score"] for e in episodes],
+                      [e["metrics"]["failed"] for e in episodes])
+    per_run = []
+    for i, spec in enumerate(runs):
+        eps = [e for e in episodes if e["run"] == i]
+        a = aggregate([e["scenario"] for e in eps], [e["score"] for e in eps], [e["metrics"]["failed"] for e in eps])
+        per_run.append({"run": i, "controller": spec, "mean": a["mean"], "ci_low": a["ci_low"],
+                        "ci_high": a["ci_high"], "failure_rate": a["failure_rate"]})
+    means = np.array([r["mean"] for r in per_run])
+    spread = {"n_runs": len(runs), "min": float(means.min()), "max": float(means.max()),
+              "std": float(means.std(ddof=1)) if len(runs) > 1 else 0.0}
+    return {"score": score, "metrics": metric_summary(episodes), "runs": per_run, "run_spread": spread}
+
+
+def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] | None = None, workers: int = 1,
+             progress: bool = True, label: str | None = None) -> tuple[dict, list[dict]]:
+    """Run and score the plan for every run in ``controller_specs``; returns (results dict, traces per episode).
+
+    ``label`` names a method of several runs (required then); one spec is its own label.
+    """
+    runs = [controller_specs] if isinstance(controller_specs, str) else list(controller_specs)
+    if not runs:
+        raise ValueError("evaluate: no controller given")
+    if len(runs) > 1 and not label:
+        raise ValueError("evaluate: a method of several runs needs a label")
+    if len(set(runs)) != len(runs):
+        raise ValueError(f"evaluate: a run is listed twice in {runs}")
+    for spec in runs:
+        resolve_controller(spec)  # fail fast on a bad name or policy file
+    seeds = list(suite.seeds if seeds is None else seeds)
+    plan = episode_plan(suite, seeds)
+    jobs = [(spec, sc.to_config(), seed) for spec in runs for sc, seed in plan]
+    t0 = time.perf_counter()
+    name = label or runs[0]
+    episodes = run_jobs(jobs, workers=workers, progress=progress, desc=f"{name} on {suite.name}")
+    for i, ep in enumerate(episodes):
+        ep["run"] = i // len(plan)
+    traces = [ep.pop("trace") for ep in episodes]
+    kinds = {controller_kind(s) for s in runs}
     results = {
         "format": RESULTS_FORMAT,
-        "controller": controller_spec,
+        "controller": name,
+        "kind": "method" if len(runs) > 1 else kinds.pop(),
+        "runs": runs,
         "suite": suite.name,
         "suite_version": suite.version,
+        "suite_hash": suite_hash(suite.scenarios, seeds),
         "score_version": SCORE_VERSION,
+        "metrics_version": METRICS_VERSION,
         "seeds": seeds,
+        "n_scenarios": len(suite.scenarios),
         "n_episodes": len(episodes),
-        "aggregate": {"score": aggregate(scores), "metrics_iqm": summary},
+        "aggregate": summarize(episodes, runs),
         "episodes": episodes,
         "versions": software_versions(),
         "git_commit": git_commit(),
@@ -150,44 +231,90 @@ def evaluate(controller_spec: str, suite: Suite, seeds: list[int] | None = None,
     return results, traces
 
 
-def _atomic_write(path: Path, write) -> None:
+# ---------------------------------------------------------------- files
+
+CSV_COLUMNS = ("controller", "run", "scenario", "seed", "score", *METRIC_NAMES, "termination_reason")
+
+
+def sidecar(results_path: str | Path, kind: str) -> Path:
+    """The file beside a results JSON: ``kind`` is ``traces.npz`` or ``episodes.csv``."""
+    path = Path(results_path)
+    return path.with_suffix(f".{kind}")
+
+
+def strict_json(results: dict) -> str:
+    """JSON with every non-finite float as ``null`` (RFC 8259: no NaN/Infinity literals)."""
+    return json.dumps(_finite(results), indent=1, allow_nan=False)
+
+
+def _finite(x):
+    if isinstance(x, dict):
+        return {k: _finite(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_finite(v) for v in x]
+    if isinstance(x, (bool, np.bool_)):
+        return bool(x)
+    if isinstance(x, (np.integer, int)):
+        return int(x)
+    if isinstance(x, (np.floating, float)):
+        return float(x) if math.isfinite(x) else None
+    if x is None or isinstance(x, str):
+        return x
+    raise TypeError(f"not JSON serialisable: {type(x).__name__}")
+
+
+def episodes_csv(results: dict) -> str:
+    """One row per episode; an empty cell is a missing value."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(CSV_COLUMNS)
+    runs = results["runs"]
+    for ep in _finite(results["episodes"]):
+        m = ep["metrics"]
+        row = [runs[ep["run"]], ep["run"], ep["scenario"], ep["seed"], ep["score"], *(m[k] for k in METRIC_NAMES),
+               ep["termination_reason"]]
+        w.writerow(["" if v is None else v for v in row])
+    return buf.getvalue()
+
+
+def _stage(path: Path, write) -> Path:
+    """Write to a temporary file beside ``path`` (mode 0644); returns its path."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "wb") as fh:
             write(fh)
-        os.replace(tmp, path)
+        os.chmod(tmp, 0o644)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    return Path(tmp)
 
 
 def write_results(results: dict, traces: list[dict] | None, path: str | Path) -> Path:
-    """Write the results JSON (and traces NPZ) atomically."""
+    """Write the results JSON, its episodes CSV (and traces NPZ): all staged first, then moved into place,
+    the JSON last, so an interrupted write leaves no results file that points at missing or stale companions."""
     path = Path(path)
-
-    def _json(fh):
-        fh.write(json.dumps(results, indent=1, default=_jsonable).encode())
-
-    if traces is not None:
-        arrays = {f"{i}/{k}": v for i, tr in enumerate(traces) for k, v in tr.items()}
-        _atomic_write(path.with_suffix(".traces.npz"), lambda fh: np.savez_compressed(fh, **arrays))
-    _atomic_write(path, _json)
+    text = strict_json(results).encode()  # fails before anything is written
+    table = episodes_csv(results).encode()
+    staged: list[tuple[Path, Path]] = []
+    try:
+        if traces is not None:
+            arrays = {f"{i}/{k}": v for i, tr in enumerate(traces) for k, v in tr.items()}
+            staged.append((_stage(path, lambda fh: np.savez_compressed(fh, **arrays)), sidecar(path, "traces.npz")))
+        staged.append((_stage(path, lambda fh: fh.write(table)), sidecar(path, "episodes.csv")))
+        staged.append((_stage(path, lambda fh: fh.write(text)), path))
+        for tmp, final in staged:
+            os.replace(tmp, final)
+    finally:
+        for tmp, _ in staged:
+            tmp.unlink(missing_ok=True)
     return path
-
-
-def _jsonable(x):
-    if isinstance(x, (np.floating, np.integer)):
-        return x.item()
-    if isinstance(x, np.bool_):
-        return bool(x)
-    raise TypeError(f"not JSON serialisable: {type(x).__name__}")
 
 
 def load_traces(results_path: str | Path) -> list[dict]:
     """The per-episode traces written beside a results file."""
-    path = Path(results_path).with_suffix(".traces.npz")
-    data = np.load(path)
+    data = np.load(sidecar(results_path, "traces.npz"))
     out: dict[int, dict] = {}
     for key in data.files:
         i, name = key.split("/", 1)

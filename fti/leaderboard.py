@@ -1,7 +1,17 @@
-"""``fti leaderboard``: rank results files by IQM score, one Markdown table per suite.
+"""``fti leaderboard`` and ``fti compare``: rank results files, one Markdown table per suite; pair two of them.
 
-Results are ranked together only if they share the suite, its version and the
-score version; anything else is refused with a message naming the files.
+Results are put together only if their suite content hashes are equal (the
+scenarios' configs, the seeds run, the score and metric versions:
+:func:`fti.suites.suite_hash`); anything else is refused with a message that
+names both files and both hashes. Results of the previous format (score v1,
+no hash) are refused.
+
+Ranked by the headline (:mod:`fti.score`): the mean over scenarios of the
+seed-mean score with its 95 % bootstrap CI; beside it the failure rate with its
+Wilson CI and the IQM. A learned method of several training runs shows the
+spread of the runs' headlines; a shipped pretrained policy is labelled so.
+Metric columns are the mean over scenarios of the seed-mean of the episodes
+that have a value, with the number of episodes that have none in brackets.
 """
 
 from __future__ import annotations
@@ -10,47 +20,75 @@ import json
 from collections import defaultdict
 from pathlib import Path
 
+from fti.score import paired
 from fti_env.validation import ConfigError
 
-COLUMNS = ("force_rmse", "steady_state_error", "peak_force", "overshoot", "settling_time", "contact_loss_fraction",
-           "safety_events", "failed")
-HEADERS = ("force RMSE [N]", "steady err [N]", "peak [N]", "overshoot [N]", "settling [s]", "contact loss",
-           "safety events", "failed")
-_REQUIRED = ("controller", "suite", "suite_version", "score_version", "aggregate", "n_episodes")
+COLUMNS = ("force_rmse", "tracking_error", "peak_force", "overshoot", "settling_time", "contact_loss_fraction",
+           "safety_events")
+HEADERS = ("force RMSE [N]", "tracking err [N]", "peak [N]", "overshoot [N]", "settling [s]", "contact loss",
+           "safety events")
+KIND_LABELS = {"controller": "", "policy": "policy file", "pretrained": "shipped pretrained (selected on dev)",
+               "method": "all training runs"}
+SUITE_ORDER = ("paper", "dev", "test")
+_REQUIRED = ("format", "controller", "kind", "runs", "suite", "suite_version", "suite_hash", "score_version",
+             "metrics_version", "seeds", "aggregate", "episodes")
+
+
+def _no_constant(name: str):
+    raise ValueError(f"non-standard JSON constant {name}")
 
 
 def read_results(path: str | Path) -> dict:
+    """A results file, strictly parsed (a NaN or Infinity literal is an error); refuses other formats."""
     path = Path(path)
     try:
-        data = json.loads(path.read_text())
+        data = json.loads(path.read_text(), parse_constant=_no_constant)
     except FileNotFoundError:
         raise ConfigError(f"{path}: no such results file") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+    except (ValueError, UnicodeDecodeError) as exc:
         raise ConfigError(f"{path}: not a results JSON ({exc})") from None
-    missing = [k for k in _REQUIRED if not isinstance(data, dict) or k not in data]
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: not an fti results file (not a JSON object)")
+    if data.get("format") == 1 or ("score_version" in data and "suite_hash" not in data):
+        raise ConfigError(f"{path}: results of score v{data.get('score_version')} (format 1, no suite hash); "
+                          f"re-run `fti eval` with this version")
+    missing = [k for k in _REQUIRED if k not in data]
     if missing:
         raise ConfigError(f"{path}: not an fti results file (missing {missing})")
     data["_path"] = str(path)
     return data
 
 
+def _check_same_hash(rs: list[dict]) -> None:
+    first = rs[0]
+    for r in rs[1:]:
+        if r["suite_hash"] != first["suite_hash"]:
+            raise ConfigError(
+                f"refusing to put together results of different suite content: {first['_path']} has suite "
+                f"{first['suite']!r} hash {first['suite_hash']} (v{first['suite_version']}, seeds {first['seeds']}, "
+                f"score v{first['score_version']}, metrics v{first['metrics_version']}) but {r['_path']} has suite "
+                f"{r['suite']!r} hash {r['suite_hash']} (v{r['suite_version']}, seeds {r['seeds']}, score "
+                f"v{r['score_version']}, metrics v{r['metrics_version']}). Re-run them on one suite and seeds.")
+
+
 def group_by_suite(results: list[dict]) -> dict[str, list[dict]]:
-    """{suite: results}; refuses a suite whose results differ in suite or score version."""
+    """{suite: results}; refuses a suite whose results differ in content hash."""
     groups: dict[str, list[dict]] = defaultdict(list)
     for r in results:
         groups[r["suite"]].append(r)
-    for suite, rs in groups.items():
-        versions = {(r["suite_version"], r["score_version"]) for r in rs}
-        if len(versions) > 1:
-            detail = "; ".join(f"{r['_path']}: suite v{r['suite_version']}, score v{r['score_version']}" for r in rs)
-            raise ConfigError(f"refusing to rank results of suite {suite!r} with different suite or score "
-                              f"versions together: {detail}. Re-run them on one version.")
+    for rs in groups.values():
+        _check_same_hash(rs)
+        names = [r["controller"] for r in rs]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            paths = [r["_path"] for r in rs if r["controller"] in dup]
+            raise ConfigError(f"controller {dup} appears more than once in suite {rs[0]['suite']!r}: {paths}")
     return dict(groups)
 
 
 def _fmt(x, digits=3) -> str:
     if x is None:
-        return "-"
+        return "n/a"
     if isinstance(x, float):
         if x != 0 and (abs(x) >= 1e4 or abs(x) < 1e-3):
             return f"{x:.2e}"
@@ -58,52 +96,60 @@ def _fmt(x, digits=3) -> str:
     return str(x)
 
 
+def _metric_cell(m: dict) -> str:
+    cell = _fmt(m["value"])
+    return cell + (f" ({m['n_missing']} n/a)" if m["n_missing"] else "")
+
+
+def _label(r: dict) -> str:
+    extra = KIND_LABELS[r["kind"]]
+    if r["kind"] == "method":
+        s = r["aggregate"]["run_spread"]
+        extra = f"{s['n_runs']} training runs, run headlines {s['min']:.1f}..{s['max']:.1f} (sd {s['std']:.1f})"
+    return f"`{r['controller']}`" + (f" ({extra})" if extra else "")
+
+
 def markdown_table(results: list[dict]) -> str:
-    """Ranked by IQM score; metric columns are IQMs over episodes, ``failed`` the fraction of episodes."""
-    rows = sorted(results, key=lambda r: -r["aggregate"]["score"]["iqm"])
-    head = ["rank", "controller", "score IQM [95% CI]", "n", *HEADERS]
+    """One row per results file, ranked by the headline mean score."""
+    rows = sorted(results, key=lambda r: -r["aggregate"]["score"]["mean"])
+    head = ["rank", "controller", "score [95% CI]", "failed [95% CI]", "IQM", "scenarios / episodes", *HEADERS]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for i, r in enumerate(rows, 1):
         s = r["aggregate"]["score"]
-        m = r["aggregate"]["metrics_iqm"]
-        cells = [str(i), f"`{r['controller']}`", f"{s['iqm']:.1f} [{s['ci_low']:.1f}, {s['ci_high']:.1f}]",
-                 str(r["n_episodes"]), *(_fmt(m.get(c)) for c in COLUMNS)]
+        m = r["aggregate"]["metrics"]
+        cells = [str(i), _label(r), f"{s['mean']:.1f} [{s['ci_low']:.1f}, {s['ci_high']:.1f}]",
+                 f"{100 * s['failure_rate']:.0f}% [{100 * s['failure_ci_low']:.0f}, {100 * s['failure_ci_high']:.0f}]",
+                 f"{s['iqm']:.1f}", f"{s['n_scenarios']} / {s['n_episodes']}", *(_metric_cell(m[c]) for c in COLUMNS)]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
-SUITE_ORDER = ("paper", "dev", "test")
+def _by_scenario(r: dict) -> dict[str, list[float]]:
+    out: dict[str, list[float]] = defaultdict(list)
+    for e in r["episodes"]:
+        out[e["scenario"]].append(float(e["score"]))
+    return dict(out)
 
 
 def paired_comparison(a: dict, b: dict) -> dict:
-    """Per-episode score differences a - b on the same (scenario, seed) pairs, with a bootstrap 95% CI
-    of their mean (the same resampling as the score's); refuses results of different suites or versions."""
-    import numpy as np
-    from scipy import stats
-
-    if a["suite"] != b["suite"]:
-        raise ConfigError(f"cannot pair results of suite {a['suite']!r} with suite {b['suite']!r}")
-    group_by_suite([a, b])  # same suite and score versions
-    sa = {(e["scenario"], e["seed"]): e["score"] for e in a["episodes"]}
-    sb = {(e["scenario"], e["seed"]): e["score"] for e in b["episodes"]}
+    """A vs B by scenario (:func:`fti.score.paired`); refuses results of different suite content."""
+    _check_same_hash([a, b])
+    sa, sb = _by_scenario(a), _by_scenario(b)
     if set(sa) != set(sb):
-        raise ConfigError(f"{a['_path']} and {b['_path']} were not run on the same scenarios and seeds")
-    d = np.array([sa[k] - sb[k] for k in sorted(sa)])
-    ci = stats.bootstrap((d,), np.mean, n_resamples=2000, method="percentile",
-                         random_state=np.random.default_rng(0)).confidence_interval if np.ptp(d) > 0 else None
-    return {"suite": a["suite"], "a": a["controller"], "b": b["controller"], "n": int(d.size),
-            "mean_difference": float(d.mean()), "ci_low": float(ci.low) if ci else float(d.mean()),
-            "ci_high": float(ci.high) if ci else float(d.mean()), "a_better": int((d > 0).sum()),
-            "b_better": int((d < 0).sum()), "ties": int((d == 0).sum())}
+        raise ConfigError(f"{a['_path']} and {b['_path']} were not run on the same scenarios")
+    return {"suite": a["suite"], "suite_hash": a["suite_hash"], "a": a["controller"], "b": b["controller"],
+            **paired(sa, sb)}
 
 
 def render(results: list[dict]) -> str:
     out = []
     groups = group_by_suite(results)
     order = sorted(groups, key=lambda s: (SUITE_ORDER.index(s) if s in SUITE_ORDER else len(SUITE_ORDER), s))
-    for suite, rs in ((s, groups[s]) for s in order):
+    for suite in order:
+        rs = groups[suite]
         v = rs[0]
-        out.append(f"### Suite `{suite}` (v{v['suite_version']}, score v{v['score_version']}, "
-                   f"seeds {v.get('seeds')})\n")
+        out.append(f"### Suite `{suite}` (v{v['suite_version']}, hash `{v['suite_hash']}`, score v{v['score_version']}, "
+                   f"metrics v{v['metrics_version']}, seeds {v['seeds']}; {v['aggregate']['score']['n_scenarios']} "
+                   f"scenarios)\n")
         out.append(markdown_table(rs) + "\n")
     return "\n".join(out)

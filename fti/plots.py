@@ -1,6 +1,6 @@
 """Figures: an episode in the paper's layout (position tracking left, contact
 force right, as Lee & Buss 2008 Figs. 5-11) with the target stiffness k(t)
-below when the controller reports it; and bar charts comparing metrics."""
+below when the controller reports it; and the metric chart comparing results files."""
 
 from __future__ import annotations
 
@@ -61,32 +61,80 @@ def plot_episode(traces: dict, path: str | Path, title: str = "") -> Path:
     return _save(fig, path)
 
 
-def plot_metric_bars(rows: list[dict], metrics: list[str], path: str | Path, title: str = "") -> Path:
-    """``rows``: [{"controller": name, metric: value, ...}]; one panel per metric."""
-    fig, axes = plt.subplots(1, len(metrics), figsize=(3.2 * len(metrics), 3.6), squeeze=False)
+CHART_METRICS = ("force_rmse", "tracking_error", "peak_force", "settling_time")
+CHART_UNITS = {"force_rmse": "N", "tracking_error": "N", "peak_force": "N", "settling_time": "s"}
+
+
+def plot_metric_chart(results: list[dict], path: str | Path, title: str = "") -> Path:
+    """Results files of one suite side by side: the headline score with its 95 % CI as error bars, the failure
+    rate with its Wilson CI, and the metric summaries; a missing value is marked "n/a" (and missing episodes
+    counted), never left out. Axes are linear, except a metric spanning more than two decades, which gets a
+    log axis labelled at whole decades only."""
+    from matplotlib.ticker import LogLocator, NullFormatter
+
+    rows = sorted(results, key=lambda r: r["aggregate"]["score"]["mean"])
     names = [r["controller"] for r in rows]
-    for ax, metric in zip(axes[0], metrics):
-        values = [np.nan if r.get(metric) is None else float(r[metric]) for r in rows]
-        ax.barh(names, values, color="tab:blue")
-        ax.set_title(metric, fontsize=9)
-        ax.tick_params(labelsize=7)
-        if metric in ("force_rmse", "steady_state_error", "peak_force") and np.nanmin(values) > 0:
+    y = np.arange(len(rows))
+    panels = 2 + len(CHART_METRICS)
+    fig, axes = plt.subplots(1, panels, figsize=(2.9 * panels + 1.5, 0.45 * len(rows) + 1.8), sharey=True,
+                             squeeze=False)
+    axes = axes[0]
+    s = [r["aggregate"]["score"] for r in rows]
+    mean = np.array([x["mean"] for x in s])
+    err = np.array([[m - x["ci_low"] for m, x in zip(mean, s)], [x["ci_high"] - m for m, x in zip(mean, s)]])
+    axes[0].barh(y, mean, xerr=err, color="tab:blue", capsize=3)
+    axes[0].set(title="score (mean, 95% CI)", xlabel="score (0 = no force, 100 = exact)")
+    axes[0].axvline(0, color="k", lw=0.8)
+    rate = np.array([100 * x["failure_rate"] for x in s])
+    ferr = np.array([[r - 100 * x["failure_ci_low"] for r, x in zip(rate, s)],
+                     [100 * x["failure_ci_high"] - r for r, x in zip(rate, s)]])
+    axes[1].barh(y, rate, xerr=ferr, color="tab:red", capsize=3)
+    axes[1].set(title="failed episodes (Wilson 95% CI)", xlabel="failed [%]", xlim=(0, 100))
+    for ax, metric in zip(axes[2:], CHART_METRICS):
+        cells = [r["aggregate"]["metrics"][metric] for r in rows]
+        values = np.array([np.nan if c["value"] is None else c["value"] for c in cells], dtype=float)
+        ax.barh(y, values, color="tab:gray")
+        finite = values[np.isfinite(values) & (values > 0)]
+        log = finite.size > 1 and finite.max() / finite.min() > 100
+        if log:
             ax.set_xscale("log")
+            ax.xaxis.set_major_locator(LogLocator(base=10, numticks=5))
+            ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.set(title=metric + (" (log axis)" if log else ""), xlabel=f"{metric} [{CHART_UNITS[metric]}]")
+        xmax = ax.get_xlim()[1]
+        for yi, v, c in zip(y, values, cells):
+            text = "n/a" if not np.isfinite(v) else f"{v:.3g}"
+            if c["n_missing"]:
+                text += f" ({c['n_missing']} n/a)"
+            x = v if np.isfinite(v) else (ax.get_xlim()[0] if log else 0.0)
+            ax.text(x, yi, " " + text,
+                    va="center", fontsize=7, color="tab:red" if c["n_missing"] or not np.isfinite(v) else "k")
+        ax.set_xlim(right=xmax * (3 if log else 1.35))
+    for ax in axes:
+        ax.tick_params(labelsize=8)
+        ax.grid(axis="x", alpha=0.3)
+    axes[0].set_yticks(y, names)
     fig.suptitle(title)
     return _save(fig, path)
 
 
 def plot_results(result_paths: list[str | Path], out: Path, max_scenarios: int = 12) -> list[Path]:
-    """Episode figures (first seed, every controller overlaid) and a metric chart from results files."""
+    """Episode figures (first seed, first run, every controller overlaid) and a metric chart from results
+    files of one suite."""
     from fti.evaluation import load_traces
-    from fti.leaderboard import read_results
+    from fti.leaderboard import group_by_suite, read_results
     from fti.rollout import Trace
 
     results = [read_results(p) for p in result_paths]
+    groups = group_by_suite(results)
+    if len(groups) > 1:
+        from fti_env.validation import ConfigError
+
+        raise ConfigError(f"fti plot: give results of one suite, got {sorted(groups)}")
     by_scenario: dict[str, dict] = {}
     for r in results:
         for ep, tr in zip(r["episodes"], load_traces(r["_path"])):
-            if ep["seed"] != r["seeds"][0]:
+            if ep["seed"] != r["seeds"][0] or ep["run"] != 0:
                 continue
             x_d = float(tr["x_c_m"][0] + tr["x_dc_m"][0])
             by_scenario.setdefault(ep["scenario"], {})[r["controller"]] = Trace(
@@ -95,8 +143,6 @@ def plot_results(result_paths: list[str | Path], out: Path, max_scenarios: int =
     written = []
     for name, traces in sorted(by_scenario.items())[:max_scenarios]:
         written.append(plot_episode(traces, out / f"{name.replace('/', '_')}.png", title=name))
-    rows = [{"controller": r["controller"], "score": r["aggregate"]["score"]["iqm"], **r["aggregate"]["metrics_iqm"]}
-            for r in results]
-    metrics = ["score", "force_rmse", "steady_state_error", "peak_force", "settling_time", "failed"]
-    written.append(plot_metric_bars(rows, metrics, out / "metrics.png", title=f"suite {results[0]['suite']}"))
+    written.append(plot_metric_chart(results, out / "metrics.png",
+                                     title=f"suite {results[0]['suite']} (hash {results[0]['suite_hash']})"))
     return written

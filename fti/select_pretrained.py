@@ -2,8 +2,8 @@
 
 Every run under ``runs/<algo>/seed*/`` offers its final model and, when its
 VecNormalize statistics were kept, EvalCallback's best model. Each candidate is
-scored with ``fti eval`` on the ``dev`` suite (never ``test``); the highest IQM
-score is copied (model, VecNormalize statistics, config, training summary) to
+scored with ``fti eval`` on the ``dev`` suite (never ``test``); the highest headline
+score (:mod:`fti.score`: mean over scenarios) is copied (model, VecNormalize statistics, config, training summary) to
 ``agents/pretrained/<algo>/``, and the table of all candidates to
 ``agents/pretrained/<algo>/selection.json``.
 """
@@ -36,12 +36,13 @@ def select(algo: str, run_root: Path, workers: int = 2, out_root: Path = Path("a
     for model in candidates(run_root):
         res, _ = evaluate(f"policy:{model}", dev, workers=workers, progress=False)
         s = res["aggregate"]["score"]
-        rows.append({"model": str(model), "dev_iqm": s["iqm"], "dev_ci": [s["ci_low"], s["ci_high"]],
-                     "failed": res["aggregate"]["metrics_iqm"]["failed"]})
-        print(f"{model}: dev IQM {s['iqm']:.1f} [{s['ci_low']:.1f}, {s['ci_high']:.1f}]")
+        rows.append({"model": str(model), "dev_score": s["mean"], "dev_ci": [s["ci_low"], s["ci_high"]],
+                     "failure_rate": s["failure_rate"], "suite_hash": res["suite_hash"]})
+        print(f"{model}: dev score {s['mean']:.1f} [{s['ci_low']:.1f}, {s['ci_high']:.1f}], "
+              f"failed {100 * s['failure_rate']:.0f}%")
     if not rows:
         raise SystemExit(f"no finished runs with VecNormalize statistics under {run_root}")
-    best = max(rows, key=lambda r: r["dev_iqm"])
+    best = max(rows, key=lambda r: r["dev_score"])
     src = Path(best["model"])
     run = src.parent.parent if src.parent.name == "best" else src.parent
     dst = Path(out_root) / algo

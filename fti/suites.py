@@ -3,24 +3,34 @@
 A suite names exactly what a result was run on: each entry of ``scenarios`` is
 a preset name (``paper/fig6``) or a full scenario mapping (as written by
 ``fti suite build``), never a family. ``seeds`` are the env seeds every scenario
-is run with (they matter for noisy sensors). Any change to a suite's scenarios
-or seeds must bump its ``version``; results of different versions are not ranked
-together.
+with randomness is run with; a deterministic scenario (:func:`is_deterministic`)
+runs once. A change to a suite's scenarios or seeds bumps its ``version``, but
+what identifies a result is its **content hash** (:func:`suite_hash`: the
+scenarios' full configs, the seeds run, the score and metric versions): results
+whose hashes differ are never ranked or paired together, whatever their names.
+
+Every scenario of a suite passed the scenario loader, whose feasibility check
+rejects what no controller could keep under ``safety_force_n``;
+``fti suite build`` redraws a rejected draw.
 
 Suites shipped: ``paper`` (the seven section-4 presets), ``dev`` (36 draws from
 ``random/train``: used to select and monitor, e.g. by the agents' EvalCallback)
 and ``test`` (36 draws from the wider ``random/test`` family with other seeds:
-held out, never used for tuning or training).
+held out, never used for tuning, training or selection).
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import yaml
 
+from fti.metrics import METRICS_VERSION
+from fti.score import SCORE_VERSION
 from fti_env.config_files import config_path, read_yaml
 from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
@@ -41,6 +51,20 @@ class Suite:
     @property
     def n_episodes(self) -> int:
         return len(self.scenarios) * len(self.seeds)
+
+
+def is_deterministic(scenario: Scenario) -> bool:
+    """True when every seed plays the same episode: the sensor adds no noise, the env's only random draw
+    once a scenario is concrete (bias, low-pass and quantisation are deterministic)."""
+    return scenario.sensor.noise_std_n == 0
+
+
+def suite_hash(scenarios, seeds) -> str:
+    """SHA-256 (first 16 hex digits) of the scenarios' configs, the seeds, and the score and metric versions."""
+    blob = json.dumps({"scenarios": [s.to_config() for s in scenarios], "seeds": [int(x) for x in seeds],
+                       "score_version": SCORE_VERSION, "metrics_version": METRICS_VERSION},
+                      sort_keys=True, allow_nan=False)
+    return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
 def available_suites() -> list[str]:
@@ -92,15 +116,28 @@ def build_suite(name: str, family: str, n: int, seed: int, seeds: list[int], ver
                 description: str) -> dict:
     """Draw ``n`` concrete scenarios from ``family`` with ``numpy.random.default_rng(seed)``.
 
-    Redraws (with the next seed) until every profile, every f_d shape, a stiffness
-    switch, and both ideal and noisy sensors appear, so coverage is guaranteed.
+    Each draw goes back through the scenario loader (:func:`load_scenario` of its
+    config), whose feasibility check rejects what no controller could survive; a
+    rejected draw is replaced by the next one. The whole draw is redone with the
+    next seed until every profile, every f_d shape, a stiffness switch, and both
+    ideal and noisy sensors appear, so coverage is guaranteed.
     """
     fam = load_scenario(family)
     if not isinstance(fam, ScenarioFamily):
         raise ConfigError(f"family: {family!r} is not a scenario family")
+    if n < 1:
+        raise ConfigError(f"n: must be >= 1, got {n}")
     for attempt in range(100):
         rng = np.random.default_rng(seed + attempt)
-        drawn = [fam.sample(rng, name=f"{name}/{i:02d}") for i in range(n)]
+        drawn, rejected = [], []
+        while len(drawn) < n:
+            try:
+                drawn.append(load_scenario(fam.sample(rng, name=f"{name}/{len(drawn):02d}").to_config()))
+            except ConfigError as exc:
+                rejected.append(str(exc))
+                if len(rejected) > 10 * n:
+                    raise ConfigError(f"family: {family!r}: {len(rejected)} of its draws are infeasible "
+                                      f"(last: {exc}); fix the family's ranges") from None
         if _covers(drawn):
             break
     else:
@@ -108,7 +145,8 @@ def build_suite(name: str, family: str, n: int, seed: int, seeds: list[int], ver
     return {
         "name": name, "version": version, "description": description,
         "generated_by": f"fti suite build {name} --family {family} --n {n} --seed {seed + attempt} "
-                        f"--seeds {' '.join(map(str, seeds))} --version {version}",
+                        f"--seeds {' '.join(map(str, seeds))} --version {version}"
+                        + (f" ({len(rejected)} infeasible draws replaced)" if rejected else ""),
         "seeds": list(seeds),
         "scenarios": [s.to_config() for s in drawn],
     }

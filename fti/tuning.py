@@ -3,8 +3,8 @@
 Search set: ``n_scenarios`` draws from the training family ``random/train``
 (``numpy.random.default_rng(seed)``), each run with env seed 0; never the
 ``dev``, ``test`` or ``paper`` suites. Objective: the leaderboard's own score
-(:mod:`fti.score`, relative to pure impedance on the same scenario),
-aggregated as the IQM over the search set. Search: ``n_candidates`` points of a
+(:mod:`fti.score`: 100 (1 - RMS(f - f_d) / RMS(f_d)), failures at the floor),
+aggregated as its headline, the mean over the search set. Search: ``n_candidates`` points of a
 scrambled Latin hypercube (``scipy.stats.qmc``, the same seed) over the
 controller's ``SEARCH_SPACE`` (log or linear per gain), always including the
 default preset, then ``refine_rounds`` rounds of ``n_refine`` Latin-hypercube
@@ -37,25 +37,19 @@ def _search_set(n_scenarios: int, seed: int) -> list[dict]:
     return [fam.sample(rng, name=f"tune/{i:02d}").to_config() for i in range(n_scenarios)]
 
 
-def _episode(name: str, gains: dict | None, scenario_cfg: dict) -> dict:
-    """Force RMSE and failure of one episode of ``name`` with ``gains`` (None: the score's reference)."""
+def _episode(name: str, gains: dict, scenario_cfg: dict) -> dict:
+    """Score and failure of one episode of ``name`` with ``gains``."""
     from fti.evaluation import shared_env
     from fti.metrics import trace_metrics
     from fti.rollout import run_episode
+    from fti.score import episode_score, reference_rms_n
     from fti_env.scenario import Scenario
 
     cls = CONTROLLERS[name]
-    ctrl = cls(cls.GAINS.from_dict(gains)) if gains is not None else _reference()
     sc = Scenario.from_config(scenario_cfg)
-    m = trace_metrics(run_episode(shared_env(), ctrl, seed=0, scenario=sc), sc)
-    return {"force_rmse": m["force_rmse"], "failed": m["failed"]}
-
-
-def _reference():
-    from baselines.registry import make_controller
-    from fti.score import REFERENCE_CONTROLLER
-
-    return make_controller(REFERENCE_CONTROLLER)
+    m = trace_metrics(run_episode(shared_env(), cls(cls.GAINS.from_dict(gains)), seed=0, scenario=sc), sc)
+    return {"scenario": sc.name, "score": episode_score(m["force_rmse"], reference_rms_n(sc), m["failed"]),
+            "failed": m["failed"]}
 
 
 def _to_gains(space: dict, unit: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> dict:
@@ -72,7 +66,7 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
     """Run the search; returns the record written to ``out_dir/<name>.yaml``."""
     from tqdm import tqdm
 
-    from fti.score import SCORE_VERSION, aggregate, episode_score
+    from fti.score import SCORE_VERSION, aggregate
 
     if name not in CONTROLLERS or not hasattr(CONTROLLERS[name], "SEARCH_SPACE"):
         tunable = sorted(n for n, c in CONTROLLERS.items() if hasattr(c, "SEARCH_SPACE"))
@@ -85,7 +79,7 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
             if workers > 1 else None)
     mapper = pool.map if pool else map
 
-    def run_all(gain_sets: list[dict | None], desc: str) -> list[list[dict]]:
+    def run_all(gain_sets: list[dict], desc: str) -> list[list[dict]]:
         jobs = [(g, sc) for g in gain_sets for sc in scenarios]
         out = []
         bar = tqdm(total=len(jobs), desc=desc, disable=not progress, unit="ep")
@@ -96,10 +90,9 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
         return [out[i * len(scenarios):(i + 1) * len(scenarios)] for i in range(len(gain_sets))]
 
     try:
-        refs = [r["force_rmse"] for r in run_all([None], "reference")[0]]
-
         def score(results: list[dict]) -> dict:
-            return aggregate([episode_score(r["force_rmse"], ref, r["failed"]) for r, ref in zip(results, refs)])
+            return aggregate([r["scenario"] for r in results], [r["score"] for r in results],
+                             [r["failed"] for r in results])
 
         lo = np.array([math.log(a) if s == "log" else a for a, _, s in space.values()])
         hi = np.array([math.log(b) if s == "log" else b for _, b, s in space.values()])
@@ -111,7 +104,7 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
             evaluated.append((gains, score(res)))
         width = (hi - lo) / 4
         for r in range(refine_rounds):
-            best = max(evaluated, key=lambda e: e[1]["iqm"])[0]
+            best = max(evaluated, key=lambda e: e[1]["mean"])[0]
             centre = np.array([math.log(best[k]) if s == "log" else best[k] for k, (_, _, s) in space.items()])
             a, b = np.maximum(lo, centre - width), np.minimum(hi, centre + width)
             cands = [{**base, **_to_gains(space, u, a, b)}
@@ -122,15 +115,15 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
     finally:
         if pool:
             pool.shutdown()
-    best_gains, best_score = max(evaluated, key=lambda e: e[1]["iqm"])
+    best_gains, best_score = max(evaluated, key=lambda e: e[1]["mean"])
     default_score = evaluated[0][1]
     record = {
         "controller": name,
         "gains": best_gains,
-        "objective": f"IQM score (fti.score v{SCORE_VERSION}) over {n_scenarios} draws from {TUNING_FAMILY} "
+        "objective": f"mean score (fti.score v{SCORE_VERSION}) over {n_scenarios} draws from {TUNING_FAMILY} "
                      f"(rng seed {seed}), env seed 0",
-        "score_iqm": best_score,
-        "default_preset_score_iqm": default_score,
+        "score": best_score,
+        "default_preset_score": default_score,
         "n_evaluated": len(evaluated),
         "search_space": {k: list(v) for k, v in space.items()},
         "generated_by": f"fti tune {name} --n-scenarios {n_scenarios} --n-candidates {n_candidates} "

@@ -1,5 +1,6 @@
 """The gain-tuning env, training, and learned policies as controllers."""
 
+import json
 import zipfile
 
 import gymnasium as gym
@@ -73,6 +74,7 @@ class _Replay:
 def test_env_and_policy_controller_share_one_gain_schedule(n_per_decision, amplitude):
     """The same decisions through FTI/GainTuning-v0 (training) and the policy controller on
     ForceTracking-v0 (evaluation) give the same features and the same force, step for step."""
+    from agents.gain_schedule import GainScheduler
     from agents.policy_controller import PolicyController
     from fti.rollout import run_episode
 
@@ -94,7 +96,7 @@ def test_env_and_policy_controller_share_one_gain_schedule(n_per_decision, ampli
     inner_seed = int(np.random.default_rng(11).integers(2**31 - 1))  # how GainTuning seeds its inner env
 
     replay = _Replay(actions)
-    ctrl = PolicyController(replay, None, n_per_decision, label="replay")
+    ctrl = PolicyController(replay, None, GainScheduler(n_per_decision), label="replay")
     inner = gym.make("FTI/ForceTracking-v0", scenario=scenario.to_config())
     trace = run_episode(inner, ctrl, seed=inner_seed, scenario=scenario)
     n_seen = n_dec if term else n_dec + 1  # no decision follows a termination
@@ -121,10 +123,11 @@ def test_gain_env_is_deterministic_per_seed():
     np.testing.assert_array_equal(run(5), run(5))
 
 
-def _eval_scenarios():
+def _evaluator(n=1):
     from fti.suites import load_suite
+    from fti.training import scenario_evaluator
 
-    return load_suite("dev").scenarios
+    return scenario_evaluator(load_suite("dev").scenarios[:n])
 
 
 def _tiny_config(tmp_path, algo="ppo"):
@@ -132,8 +135,8 @@ def _tiny_config(tmp_path, algo="ppo"):
         "n_timesteps": 512, "policy": "MlpPolicy", "n_envs": 2,
         "normalize": {"norm_obs": True, "norm_reward": True, "gamma": 0.98},
         "env_kwargs": {"scenario": "random/train", "control_steps_per_decision": 10},
-        "policy_kwargs": {"net_arch": [16, 16]}, "n_steps": 128, "batch_size": 64, "n_epochs": 2,
-        "eval_freq": 10**9, "n_eval_episodes": 1, "checkpoint_freq": 256}}
+        "policy_kwargs": {"net_arch": [16, 16]}, "n_steps": 128, "batch_size": 64, "n_epochs": 2},
+        "fti": {"eval_freq": 256, "n_eval_episodes": 1, "checkpoint_freq": 256}}
     path = tmp_path / f"{algo}.yml"
     path.write_text(yaml.safe_dump(cfg))
     return path
@@ -143,16 +146,31 @@ def test_short_ppo_run_trains_saves_resumes_and_loads(tmp_path):
     from agents.train import train
 
     run = tmp_path / "run"
-    s = train("ppo", _tiny_config(tmp_path), _eval_scenarios(), seed=0, run_dir=run, progress=False)
+    s = train("ppo", _tiny_config(tmp_path), _evaluator(), seed=0, run_dir=run, progress=False)
     assert s["timesteps"] >= 512 and (run / "model.zip").is_file() and (run / "vecnormalize.pkl").is_file()
+    # the fti scalars at every evaluation (256 and 512 steps) and after the last step, in TensorBoard and curves.jsonl
+    curves = [json.loads(line) for line in (run / "curves.jsonl").read_text().splitlines()]
+    assert [c["timesteps"] for c in curves][:2] == [256, 512]
+    for c in curves:
+        assert {"force_rmse_n", "score", "failure_rate"} <= set(c) and -100 <= c["score"] <= 100
+        assert sum(v for k, v in c.items() if k.startswith("termination/")) == pytest.approx(1.0)
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    tags = set()
+    for events in (run / "tb").rglob("events.out.tfevents.*"):
+        acc = EventAccumulator(str(events))
+        acc.Reload()
+        tags |= set(acc.Tags()["scalars"])
+    assert {"fti/score", "fti/force_rmse_n", "fti/failure_rate"} <= tags
+    assert (run / "best" / "model.zip").is_file() and (run / "best" / "vecnormalize.pkl").is_file()
     assert list((run / "checkpoints").glob("rl_model_*_steps.zip"))
     assert list((run / "monitor").glob("*.monitor.csv")) and (run / "tb").is_dir()
     with pytest.raises(ConfigError, match="--resume"):
-        train("ppo", _tiny_config(tmp_path), _eval_scenarios(), seed=0, run_dir=run, progress=False)
-    s2 = train("ppo", _tiny_config(tmp_path), _eval_scenarios(), seed=0, run_dir=run, resume=True, n_timesteps=1024, progress=False)
+        train("ppo", _tiny_config(tmp_path), None, seed=0, run_dir=run, progress=False)
+    s2 = train("ppo", _tiny_config(tmp_path), None, seed=0, run_dir=run, resume=True, n_timesteps=1024, progress=False)
     assert s2["timesteps"] >= 1024 and s2["trained_this_call"] <= 1024 - 512
     ctrl = load_policy_controller(str(run / "model.zip"))
-    assert ctrl.n == 10
+    assert ctrl.n == 10 and load_policy_controller(str(run)).n == 10  # a run directory loads as well
 
 
 def test_config_typo_is_rejected(tmp_path):
@@ -164,6 +182,16 @@ def test_config_typo_is_rejected(tmp_path):
     path.write_text(yaml.safe_dump(cfg))
     with pytest.raises(ConfigError, match="learnig_rate"):
         load_config(path, "ppo")
+    del cfg["FTI/GainTuning-v0"]["learnig_rate"]
+    cfg["FTI/GainTuning-v0"]["eval_freq"] = 10  # RL Zoo would hand it to PPO: it belongs under `fti`
+    path.write_text(yaml.safe_dump(cfg))
+    with pytest.raises(ConfigError, match="under the top-level key 'fti'"):
+        load_config(path, "ppo")
+    cfg["FTI/GainTuning-v0"].pop("eval_freq")
+    cfg["fti"]["eval_frq"] = 10
+    path.write_text(yaml.safe_dump(cfg))
+    with pytest.raises(ConfigError, match="eval_frq"):
+        load_config(path, "ppo")
 
 
 @pytest.mark.parametrize("algo", ["ppo", "sac"])
@@ -172,8 +200,8 @@ def test_pretrained_policy_evaluates_deterministically(algo):
     from fti_env.scenario_catalog import load_scenario
 
     cfg = load_scenario("paper/fig8").to_config()
-    a = run_one(f"policy:{algo}", cfg, seed=0, with_reference=False)
-    b = run_one(f"policy:{algo}", cfg, seed=0, with_reference=False)
+    a = run_one(f"policy:{algo}", cfg, seed=0)
+    b = run_one(f"policy:{algo}", cfg, seed=0)
     assert a["metrics"] == b["metrics"]
     np.testing.assert_array_equal(a["trace"]["f_true_n"], b["trace"]["f_true_n"])
     assert np.all(np.isfinite(a["trace"]["f_true_n"]))
@@ -197,7 +225,7 @@ def test_corrupted_policy_files_give_clear_errors(tmp_path):
     other.parent.mkdir()
     PPO("MlpPolicy", "Pendulum-v1", n_steps=64, device="cpu").save(other)
     with pytest.raises(ConfigError, match=r"trained for observations \(3,\)"):
-        load_policy_controller(str(other))
+        load_policy_controller(str(other), normalize=False)
     with pytest.raises(ConfigError, match="does not exist"):
         load_policy_controller(str(tmp_path / "missing.zip"))
 
@@ -210,16 +238,69 @@ def test_short_sac_run_resumes_with_its_replay_buffer(tmp_path):
     cfg = {"FTI/GainTuning-v0": {"n_timesteps": 300, "policy": "MlpPolicy", "n_envs": 1,
                                  "normalize": {"norm_obs": True, "norm_reward": False},
                                  "policy_kwargs": {"net_arch": [8, 8]}, "learning_starts": 50, "buffer_size": 1000,
-                                 "batch_size": 32, "eval_freq": 10**9, "n_eval_episodes": 1, "checkpoint_freq": 200}}
+                                 "batch_size": 32},
+           "fti": {"eval_freq": 10**9, "n_eval_episodes": 1, "checkpoint_freq": 200}}
     path = tmp_path / "sac.yml"
     path.write_text(yaml.safe_dump(cfg))
     run = tmp_path / "run"
-    train("sac", path, _eval_scenarios(), seed=0, run_dir=run, progress=False)
+    train("sac", path, None, seed=0, run_dir=run, progress=False)
     buffer = run / "checkpoints" / "rl_model_replay_buffer_200_steps.pkl"
     assert buffer.is_file()
-    s = train("sac", path, _eval_scenarios(), seed=0, run_dir=run, resume=True, n_timesteps=500, progress=False)
+    s = train("sac", path, None, seed=0, run_dir=run, resume=True, n_timesteps=500, progress=False)
     assert s["timesteps"] == 500 and s["trained_this_call"] == 300
     model = SAC.load(run / "model.zip", device="cpu")
     model.load_replay_buffer(buffer)
     # the checkpoint at step 200 runs before that step's transition is stored: 199 transitions kept
     assert model.replay_buffer.size() == 199
+
+
+def test_policy_without_its_normalisation_statistics_is_refused(tmp_path):
+    """A model copied without vecnormalize.pkl runs only when told --no-normalize (issue 11.4)."""
+    import shutil
+
+    from agents.policy_controller import PRETRAINED_DIR
+
+    alone = tmp_path / "alone" / "model.zip"
+    alone.parent.mkdir()
+    shutil.copy(PRETRAINED_DIR / "ppo" / "model.zip", alone)
+    with pytest.raises(ConfigError, match="no VecNormalize statistics.*--no-normalize"):
+        load_policy_controller(str(alone))
+    assert load_policy_controller(str(alone), normalize=False).normalizer is None
+    shutil.copy(PRETRAINED_DIR / "ppo" / "config.yml", alone.parent / "config.yml")  # its record says normalize
+    with pytest.raises(ConfigError, match="its record does not say"):
+        load_policy_controller(str(alone))
+    assert load_policy_controller("ppo").normalizer is not None
+
+
+def test_rl_zoo_trains_on_the_shipped_config_and_its_log_dir_evaluates(tmp_path):
+    """`python -m rl_zoo3.train --env FTI/GainTuning-v0 --gym-packages fti --conf-file configs/agents/ppo.yml`
+    runs a few hundred steps; its log directory loads as a policy with its VecNormalize statistics."""
+    pytest.importorskip("rl_zoo3", reason="RL Baselines3 Zoo (the `zoo` extra) is not installed")
+    import pickle
+    import subprocess
+    import sys
+
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from fti.evaluation import run_one
+    from fti_env.config_files import config_path
+    from fti_env.scenario_catalog import load_scenario
+
+    cmd = [sys.executable, "-m", "rl_zoo3.train", "--algo", "ppo", "--env", "FTI/GainTuning-v0", "--gym-packages",
+           "fti", "--conf-file", str(config_path("agents", "ppo.yml")), "-n", "256", "--log-folder",
+           str(tmp_path / "logs"), "--eval-freq", "-1", "--seed", "0",
+           "-params", "n_envs:2", "n_steps:128", "batch_size:64", "n_epochs:1"]
+    done = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    log_dir = tmp_path / "logs" / "ppo" / "FTI-GainTuning-v0_1"
+    ctrl = load_policy_controller(str(log_dir))
+    with open(log_dir / "FTI-GainTuning-v0" / "vecnormalize.pkl", "rb") as fh:
+        saved = pickle.load(fh)
+    assert isinstance(saved, VecNormalize) and saved.obs_rms.count > 256  # statistics of the run's 256+ steps
+    np.testing.assert_array_equal(ctrl.normalizer.obs_rms.mean, saved.obs_rms.mean)
+    assert ctrl.n == 10  # the config's env_kwargs reached the controller
+    ep = run_one(f"policy:{log_dir}", load_scenario("paper/fig6").to_config(), seed=0)
+    assert np.isfinite(ep["score"]) and np.all(np.isfinite(ep["trace"]["f_true_n"]))
+    (log_dir / "FTI-GainTuning-v0" / "vecnormalize.pkl").unlink()
+    with pytest.raises(ConfigError, match="no VecNormalize statistics"):
+        load_policy_controller(str(log_dir))
