@@ -134,6 +134,9 @@ class GainScheduler:
     4. :meth:`features` closes the decision window and returns the next features.
     """
 
+    observation_shape = (N_FEATURES,)
+    action_shape = (N_ACTIONS,)
+
     def __init__(self, control_steps_per_decision: int):
         self.n = int(control_steps_per_decision)
         self.window = GainScheduleFeatures()
@@ -169,3 +172,8 @@ class GainScheduler:
     @property
     def gains(self) -> LeeBussGains:
         return self.law.gains
+
+    def trace(self) -> dict[str, float]:
+        """The law's internal signals and the gains it runs with (for plots)."""
+        g = self.law.gains
+        return {**self.law.trace(), "k_f": g.k_f, "k_v_s": g.k_v_s, "b_n_s_per_m": g.b_n_s_per_m}

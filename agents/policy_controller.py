@@ -1,12 +1,23 @@
-"""A trained gain-scheduling policy as a controller, interchangeable with the baselines.
+"""A trained policy as a controller, interchangeable with the baselines (``policy:<spec>`` in ``fti eval``).
 
-``load_policy_controller("ppo")`` loads ``agents/pretrained/ppo/`` (``model.zip``,
-``vecnormalize.pkl``, ``config.yml``); any other argument is a path to a policy
-``.zip`` (with ``vecnormalize.pkl`` and ``config.yml`` beside it when the run
-used them, as ``fti train`` writes). At the control rate the controller runs
-the Lee & Buss law; every ``control_steps_per_decision`` steps it builds the
-same features as ``FTI/GainTuning-v0`` (:mod:`agents.gain_schedule`) and asks
-the policy (deterministic) for new gains, exactly as during training.
+``load_policy_controller(spec)`` takes
+
+- ``ppo`` or ``sac``: the shipped ``agents/pretrained/<algo>/`` (``model.zip``,
+  ``vecnormalize.pkl``, ``config.yml``);
+- a run directory of ``fti train`` (``model.zip``, ``vecnormalize.pkl``, ``config.yml``),
+  or a policy ``.zip`` with those files beside it;
+- an RL Zoo log directory (``logs/<algo>/<env>_<n>/``: ``<env>.zip`` and
+  ``<env>/{config.yml, args.yml, vecnormalize.pkl}``), final model.
+
+A model trained with VecNormalize needs its statistics (about 5 points lost without
+them): where they are missing the load is refused unless ``normalize=False``
+(``fti eval --no-normalize``), or the run's record says it trained unnormalised.
+
+Every learned method is a decision loop over a *schedule* (the object its training
+env runs, so evaluation acts on exactly what training saw): ``reset(obs, dt_s,
+x_dc_scale_m) -> features``, ``decide(action)``, per control step ``act(obs)`` and
+``observe(obs)``, and ``features()`` every ``n`` control steps. :data:`SCHEDULES`
+maps each env id to the schedule it trains with.
 """
 
 from __future__ import annotations
@@ -18,22 +29,32 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from agents.gain_schedule import N_ACTIONS, N_FEATURES, GainScheduler
 from fti_env.validation import ConfigError
 
 PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
 ALGOS = ("ppo", "sac")
 
 
+def _gain_v0(env_kwargs: dict):
+    from agents.gain_schedule import GainScheduler
+
+    return GainScheduler(int(env_kwargs.get("control_steps_per_decision", 10)))
+
+
+SCHEDULES = {"FTI/GainTuning-v0": _gain_v0}
+
+
 class PolicyController:
+    """A policy (anything with SB3's ``predict``) driving a schedule, at the control rate."""
+
     name = "policy"
 
-    def __init__(self, model, obs_normalizer, control_steps_per_decision: int, label: str):
+    def __init__(self, model, obs_normalizer, schedule, label: str):
         self.model = model
         self.normalizer = obs_normalizer
-        self.n = int(control_steps_per_decision)
+        self.schedule = schedule
+        self.n = schedule.n
         self.label = label
-        self.schedule = GainScheduler(self.n)
 
     def reset(self, dt_s: float, x_dc_scale_m: float) -> None:
         self._dt_s, self._x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
@@ -46,7 +67,7 @@ class PolicyController:
         self.schedule.decide(np.asarray(action, dtype=np.float32).reshape(-1))
 
     def act(self, obs: np.ndarray) -> np.ndarray:
-        # the same call sequence as FTI/GainTuning-v0: reset -> (decide, n x (act, observe), features)
+        # the same call sequence as the training env: reset -> (decide, n x (act, observe), features)
         if self._k == 0:
             self._decide(self.schedule.reset(obs, self._dt_s, self._x_dc_scale_m))
         else:
@@ -57,34 +78,87 @@ class PolicyController:
         return self.schedule.act(obs)
 
     def trace(self) -> dict[str, float]:
-        g = self.schedule.gains
-        return {**self.schedule.law.trace(), "k_f": g.k_f, "k_v_s": g.k_v_s, "b_n_s_per_m": g.b_n_s_per_m}
+        return self.schedule.trace()
 
 
-def _policy_files(spec: str) -> tuple[Path, Path, Path]:
-    if spec in ALGOS:
-        folder = PRETRAINED_DIR / spec
-        return folder / "model.zip", folder / "vecnormalize.pkl", folder / "config.yml"
-    path = Path(spec)
-    return path, path.parent / "vecnormalize.pkl", path.parent / "config.yml"
+def controller_for_model(env_id: str, model, obs_normalizer, env_kwargs: dict, label: str) -> PolicyController:
+    """The controller of a model trained on ``env_id`` with ``env_kwargs``."""
+    if env_id not in SCHEDULES:
+        raise ConfigError(f"policy: env id {env_id!r} is not one of {sorted(SCHEDULES)}")
+    schedule = SCHEDULES[env_id](env_kwargs)
+    obs_shape, act_shape = schedule.observation_shape, schedule.action_shape
+    if model.observation_space.shape != obs_shape or model.action_space.shape != act_shape:
+        raise ConfigError(f"policy: {label}: the model was trained for observations {model.observation_space.shape}"
+                          f" and actions {model.action_space.shape}; {env_id} needs {obs_shape} and {act_shape}")
+    return PolicyController(model, obs_normalizer, schedule, label)
 
 
-def load_policy_controller(spec: str) -> PolicyController:
-    """A controller from a pretrained name (``ppo``, ``sac``) or a policy .zip path; clear errors otherwise."""
+class _ZooLoader(yaml.SafeLoader):
+    """Safe YAML that reads RL Zoo's ``!!python/object/apply:collections.OrderedDict`` as a plain mapping."""
+
+
+_ZooLoader.add_constructor(
+    "tag:yaml.org,2002:python/object/apply:collections.OrderedDict",
+    lambda loader, node: {k: v for k, v in loader.construct_sequence(node.value[0], deep=True)}
+    if isinstance(node, yaml.SequenceNode) else {})
+
+
+def _read_yaml(path: Path, loader=yaml.SafeLoader) -> dict:
+    try:
+        data = yaml.load(path.read_text(), Loader=loader) or {}
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"policy: {path}: malformed YAML ({exc})") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"policy: {path}: expected a mapping")
+    return data
+
+
+def _zoo_dir(folder: Path) -> tuple[Path, Path, dict] | None:
+    """(model, vecnormalize path, record) of an RL Zoo log directory, or None if it is not one."""
+    for sub in sorted(p for p in folder.iterdir() if p.is_dir() and (p / "args.yml").is_file()):
+        args = _read_yaml(sub / "args.yml", _ZooLoader)
+        hyper = _read_yaml(sub / "config.yml", _ZooLoader) if (sub / "config.yml").is_file() else {}
+        model = folder / f"{sub.name}.zip"
+        record = {"algo": args.get("algo"), "env_id": args.get("env"), "env_kwargs": hyper.get("env_kwargs") or {},
+                  "normalize": hyper.get("normalize", False)}
+        if args.get("env_kwargs"):  # the command line overrides the config, as in RL Zoo
+            record["env_kwargs"] = {**record["env_kwargs"], **args["env_kwargs"]}
+        return model, sub / "vecnormalize.pkl", record
+    return None
+
+
+def _policy_files(spec: str) -> tuple[Path, Path, dict | None]:
+    """(model, vecnormalize path, run record or None) for a pretrained name, a run or Zoo directory, or a .zip."""
+    path = PRETRAINED_DIR / spec if spec in ALGOS else Path(spec)
+    if path.is_dir():
+        zoo = _zoo_dir(path)
+        if zoo is not None:
+            return zoo
+        model = path / "model.zip"
+    else:
+        model, path = path, path.parent
+    cfg = path / "config.yml"
+    record = _read_yaml(cfg) if cfg.is_file() else None
+    if record is not None and spec in ALGOS:
+        record.setdefault("algo", spec)
+    return model, path / "vecnormalize.pkl", record
+
+
+def load_policy_controller(spec: str, normalize: bool = True) -> PolicyController:
+    """A controller from ``ppo``/``sac``, a run or RL Zoo directory, or a policy .zip; clear errors otherwise.
+
+    ``normalize=False`` runs a model without VecNormalize statistics (refused otherwise when they are missing).
+    """
     from stable_baselines3 import PPO, SAC
 
-    model_path, norm_path, cfg_path = _policy_files(spec)
+    model_path, norm_path, record = _policy_files(spec)
     if not model_path.is_file():
-        raise ConfigError(f"policy: {str(model_path)!r} does not exist; give 'ppo', 'sac' or a policy .zip")
-    cfg = {}
-    if cfg_path.is_file():
-        try:
-            cfg = yaml.safe_load(cfg_path.read_text()) or {}
-        except yaml.YAMLError as exc:
-            raise ConfigError(f"policy: {cfg_path}: malformed YAML ({exc})") from None
-    algo = str(cfg.get("algo", spec if spec in ALGOS else "ppo")).lower()
+        raise ConfigError(f"policy: {str(model_path)!r} does not exist; give 'ppo', 'sac', a run or RL Zoo "
+                          "log directory, or a policy .zip")
+    record = record or {}
+    algo = str(record.get("algo", "ppo")).lower()
     if algo not in ALGOS:
-        raise ConfigError(f"policy: {cfg_path}: algo {algo!r} is not one of {list(ALGOS)}")
+        raise ConfigError(f"policy: {spec}: algo {algo!r} is not one of {list(ALGOS)}")
     if not zipfile.is_zipfile(model_path):
         raise ConfigError(f"policy: {model_path} is not a stable-baselines3 policy file (not a zip archive)")
     try:
@@ -92,17 +166,19 @@ def load_policy_controller(spec: str) -> PolicyController:
     except Exception as exc:  # SB3 raises many kinds on a corrupt archive
         raise ConfigError(f"policy: {model_path} could not be loaded as a {algo.upper()} policy "
                           f"({type(exc).__name__}: {exc})") from None
-    if model.observation_space.shape != (N_FEATURES,) or model.action_space.shape != (N_ACTIONS,):
-        raise ConfigError(f"policy: {model_path} was trained for observations {model.observation_space.shape} and "
-                          f"actions {model.action_space.shape}; FTI/GainTuning-v0 needs ({N_FEATURES},) and "
-                          f"({N_ACTIONS},)")
+    env_id = str(record.get("env_id", "FTI/GainTuning-v0"))
     normalizer = None
-    if norm_path.is_file():
+    if normalize and norm_path.is_file():
         try:
             with open(norm_path, "rb") as fh:
                 normalizer = pickle.load(fh)
-            normalizer.normalize_obs(np.zeros(N_FEATURES, dtype=np.float32))
+            normalizer.normalize_obs(np.zeros(model.observation_space.shape, dtype=np.float32))
         except Exception as exc:
             raise ConfigError(f"policy: {norm_path} is not a VecNormalize file ({type(exc).__name__}: {exc})") from None
-    n = int(cfg.get("env_kwargs", {}).get("control_steps_per_decision", 10))
-    return PolicyController(model, normalizer, n, label=f"policy:{spec}")
+    elif normalize and record.get("normalize", True) is not False:
+        raise ConfigError(f"policy: {spec}: no VecNormalize statistics ({norm_path} is missing) and "
+                          f"{'its record does not say' if record else 'no run record says'} it trained without "
+                          "them; a normalised policy runs badly on raw features: put vecnormalize.pkl beside the "
+                          "model, or pass --no-normalize to run it unnormalised on purpose")
+    return controller_for_model(env_id, model, normalizer, dict(record.get("env_kwargs") or {}),
+                                label=f"policy:{spec}")

@@ -17,15 +17,49 @@ from fti_env.validation import ConfigError
 EVAL_SUITE = "dev"
 
 
+def scenario_evaluator(scenarios, seeds=(0,)):
+    """``evaluator(controller) -> dict`` for :func:`agents.train.train`: plays every (scenario, seed) on
+    ForceTracking-v0 and returns the mean force RMSE (N), mean score, failure rate and the fraction of
+    episodes per termination reason (``termination/<reason>``, ``termination/none`` = ran to the end)."""
+    import gymnasium as gym
+    import numpy as np
+
+    from fti.metrics import trace_metrics
+    from fti.rollout import run_episode
+    from fti.score import episode_score, reference_rms_n
+
+    env = gym.make("FTI/ForceTracking-v0", scenario="paper/fig6")
+    jobs = [(sc, seed, reference_rms_n(sc)) for sc in scenarios for seed in seeds]
+
+    def evaluate(controller) -> dict:
+        rmse, scores, failed, reasons = [], [], [], {}
+        for sc, seed, f_d_rms in jobs:
+            trace = run_episode(env, controller, seed=seed, scenario=sc)
+            m = trace_metrics(trace, sc)
+            if m["force_rmse"] is not None and np.isfinite(m["force_rmse"]):
+                rmse.append(m["force_rmse"])
+            scores.append(episode_score(m["force_rmse"], f_d_rms, m["failed"]))
+            failed.append(bool(m["failed"]))
+            key = f"termination/{trace.termination_reason or 'none'}"
+            reasons[key] = reasons.get(key, 0) + 1
+        out = {"score": float(np.mean(scores)), "failure_rate": float(np.mean(failed))}
+        if rmse:  # over the episodes that have one (strict JSON: no NaN)
+            out["force_rmse_n"] = float(np.mean(rmse))
+        return {**out, **{k: v / len(jobs) for k, v in sorted(reasons.items())}}
+
+    return evaluate
+
+
 def train_from_cli(args) -> int:
-    from agents.train import train
+    from agents.train import load_config, train
 
     config = Path(args.config) if args.config else config_path("agents", f"{args.algo}.yml")
     if not config.is_file():
         raise ConfigError(f"--config: {config} does not exist")
-    s = train(args.algo, config, load_suite(EVAL_SUITE).scenarios, seed=args.seed,
-              run_dir=Path(args.run_dir) if args.run_dir else None, resume=args.resume,
+    _, _, own = load_config(config, args.algo)  # a bad config fails before the eval suite is built
+    s = train(args.algo, config, scenario_evaluator(load_suite(EVAL_SUITE).scenarios[:own["n_eval_episodes"]]),
+              seed=args.seed, run_dir=Path(args.run_dir) if args.run_dir else None, resume=args.resume,
               n_timesteps=args.n_timesteps, progress=not args.no_progress,
-              provenance={**software_versions(), "git_commit": git_commit()})
+              provenance={**software_versions(), "git_commit": git_commit()}, track=args.track)
     print(json.dumps(s, indent=1))
     return 0

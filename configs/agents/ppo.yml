@@ -1,4 +1,5 @@
-# RL-Zoo format (top-level key: the env id). policy_kwargs and normalize are mappings, never evaluated strings.
+# RL-Zoo format: the top-level key is the env id and holds only what `python -m rl_zoo3.train` reads
+# (policy_kwargs and normalize are mappings, never evaluated strings); fti's own settings sit under `fti`.
 FTI/GainTuning-v0:
   n_timesteps: 150000        # about 15 minutes on one core of the 2-core CI machine (see README)
   policy: MlpPolicy
@@ -15,6 +16,8 @@ FTI/GainTuning-v0:
   learning_rate: 3.0e-4
   clip_range: 0.2
   ent_coef: 0.0
+# fti train only (rl_zoo3 reads the env id's key alone)
+fti:
   eval_freq: 25000
   n_eval_episodes: 12
   checkpoint_freq: 25000

@@ -1,4 +1,5 @@
-# RL-Zoo format (top-level key: the env id). policy_kwargs and normalize are mappings, never evaluated strings.
+# RL-Zoo format: the top-level key is the env id and holds only what `python -m rl_zoo3.train` reads
+# (policy_kwargs and normalize are mappings, never evaluated strings); fti's own settings sit under `fti`.
 FTI/GainTuning-v0:
   n_timesteps: 40000         # SAC updates every step: about 15 minutes on one core (see README)
   policy: MlpPolicy
@@ -19,6 +20,8 @@ FTI/GainTuning-v0:
   train_freq: 1
   gradient_steps: 1
   ent_coef: auto
+# fti train only (rl_zoo3 reads the env id's key alone)
+fti:
   eval_freq: 10000
   n_eval_episodes: 12
   checkpoint_freq: 10000
