@@ -1,5 +1,7 @@
 """Bad input is rejected at the boundary with an error naming the field and the allowed values."""
 
+import re
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -120,3 +122,49 @@ def test_bad_family_file(tmp_path):
     path.write_text("family: {k_e_n_per_m: [1e5, 1e3]}\n")
     with pytest.raises(ConfigError, match=r"fam\.yaml: family: missing required key"):
         load_scenario(str(path))
+
+
+# ---- the harness's CLI and results files (fti eval / leaderboard / compare)
+
+def _results_file(tmp_path, name, **changes):
+    import json
+
+    data = {"format": 2, "controller": name, "kind": "controller", "runs": [name], "suite": "paper",
+            "suite_version": 1, "suite_hash": "aaaa", "score_version": "2", "metrics_version": "2", "seeds": [0],
+            "aggregate": {}, "episodes": [{"scenario": "s", "seed": 0, "run": 0, "score": 1.0}]}
+    data.update(changes)
+    path = tmp_path / f"{name}.json"
+    path.write_text(json.dumps(data))
+    return str(path)
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["eval", "lee_buss:tuned", "--policy", "ppo"], "either a controller or --policy"),
+    (["eval", "lee_buss:tuned", "--method", "m"], "--method: labels a method of several training runs"),
+    (["eval", "--policy", "a.zip", "b.zip"], "--method: several policies"),
+    (["eval"], "give a controller"),
+    (["eval", "pure_impedance:paper", "--scenario", "random/train"], "are scenario families"),
+])
+def test_bad_eval_arguments_exit_2_with_one_line(argv, match, capsys):
+    from fti.cli import main
+
+    assert main([*argv, "--quiet"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and re.search(match, err)
+
+
+def test_leaderboard_and_compare_refuse_bad_results(tmp_path, capsys):
+    from fti.cli import main
+
+    old = _results_file(tmp_path, "old", format=1, score_version="1")
+    nan = tmp_path / "nan.json"
+    nan.write_text('{"format": 2, "score": NaN}')
+    a = _results_file(tmp_path, "a")
+    b = _results_file(tmp_path, "b", suite_hash="bbbb")
+    for argv, match in ((["leaderboard", old], "score v1"), (["leaderboard", str(nan)], "not a results JSON"),
+                        (["leaderboard", str(tmp_path / "none.json")], "no such results file"),
+                        (["compare", a, b], "hash aaaa .* hash bbbb"),
+                        (["leaderboard", a, b], "hash aaaa .* hash bbbb")):
+        assert main(argv) == 2
+        err = capsys.readouterr().err.strip()
+        assert "\n" not in err and re.search(match, err), (argv, err)
