@@ -13,6 +13,8 @@ it is unstable on its own once ``b T / m >= 2``.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy.linalg import expm
 
@@ -58,3 +60,22 @@ class ImpedanceFilter:
             self.v += self.dt * (w - self.k * self.x - self.b * self.v) / self.m
             self.x += self.dt * self.v
         return self.x
+
+
+def damped_step(x_m: float, v_m_per_s: float, w_n: float, m_kg: float, b_n_s_per_m: float,
+                dt_s: float) -> tuple[float, float]:
+    """One exact (ZOH) period of m x'' + b x' = w with this period's b, of either sign: the new (x, v).
+
+    For the laws whose damping changes at every decision (Duan et al.): with a = b/m and
+    q = 1 - exp(-a T), v+ = v (1 - q) + w q / b and x+ = x + v q / a + w (T - q / a) / b; a
+    negative b grows the state by exp(|a| T) within the period. |a T| < 1e-9 uses the b = 0
+    limit (x+ = x + v T + w T^2 / (2 m), v+ = v + w T / m).
+    """
+    a = b_n_s_per_m / m_kg
+    if abs(a * dt_s) < 1e-9:
+        return x_m + v_m_per_s * dt_s + w_n * dt_s * dt_s / (2.0 * m_kg), v_m_per_s + w_n * dt_s / m_kg
+    if -a * dt_s > 700.0:  # exp overflows: the state leaves any range the env accepts
+        return math.copysign(math.inf, v_m_per_s or w_n), math.copysign(math.inf, v_m_per_s or w_n)
+    q = -math.expm1(-a * dt_s)
+    return (x_m + v_m_per_s * q / a + w_n * (dt_s - q / a) / b_n_s_per_m,
+            v_m_per_s * (1.0 - q) + w_n * q / b_n_s_per_m)

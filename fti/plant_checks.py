@@ -5,7 +5,22 @@
 - static press: the arm holds x_c 6 mm into a flat wall at 0.4 m; the force
   reported against k_e x penetration, and against the force that the arm's
   joint torques balance (static equilibrium: J_x^T F = qfrc_bias - motor torques
-  - passive forces), independent of the wall model.
+  - passive forces), independent of the wall model;
+- the inner loop's static stiffness f / (x_c - x) in that press, against its
+  analytic value Lambda K_x K_v (:func:`inner_loop_static_stiffness_n_per_m`).
+
+Static stiffness of the inner loop (derivation). At rest (qd = qdd = 0) the
+computed torque tau = M K_v qd_cmd + c balances the wall: M K_v qd_cmd = J^T F
+with F the wall's wrench on the tool. The differential IK makes J qd_cmd = K_x e
+(damping lambda^2 = 1e-6 against J J^T ~ 0.1 .. 1 neglected; the null-space
+posture term drops out of J qd_cmd), so K_x K_v e = J M^-1 J^T F: along the wall
+normal, for F = -f e_x, x_c - x = f (J_x M^-1 J_x^T)/(K_x K_v) and
+
+    f / (x_c - x) = Lambda K_x K_v,   Lambda = 1 / (J_x M^-1 J_x^T)
+
+(J_x the tool tip's x row of the position Jacobian, Lambda its effective mass
+along the normal: 4.76 kg at the paper's start pose, 6.9e4 N/m with K_x = 60,
+K_v = 240 1/s). It changes with the pose through Lambda only.
 """
 
 from __future__ import annotations
@@ -34,11 +49,36 @@ def free_space_tracking() -> dict:
             "max_error_m": float(np.hypot(e_x, e_s).max()), "max_force_n": f_max, "duration_s": sc.duration_s}
 
 
-def static_press(k_e_n_per_m: float, contact: str = "spring", x_c_m: float = 0.406, n_steps: int = 1500) -> dict:
+def arm_normal_mass_kg(env) -> float:
+    """Lambda = 1/(J_x M^-1 J_x^T): the arm's effective mass along the wall normal at its current pose (kg)."""
+    m, d = env.unwrapped.model, env.unwrapped.data
+    mujoco.mj_forward(m, d)
+    jac = np.zeros((3, m.nv))
+    mujoco.mj_jacSite(m, d, jac, None, m.site("tool_tip").id)
+    jx = jac[0].copy().reshape(1, -1)
+    minv_jx = np.zeros_like(jx)
+    mujoco.mj_solveM(m, d, minv_jx, jx)
+    return float(1.0 / (jx @ minv_jx.T).item())
+
+
+def inner_loop_static_stiffness_n_per_m(env) -> float:
+    """Lambda K_x K_v at the env's current pose (module docstring): f / (x_c - x) at rest in contact."""
+    inner = env.unwrapped.inner
+    return arm_normal_mass_kg(env) * inner.k_x * inner.k_v
+
+
+def static_press(k_e_n_per_m: float, contact: str = "spring", x_c_m: float = 0.406, n_steps: int = 1500,
+                 z_m: float = 0.5, stiffness: dict | None = None) -> dict:
+    """Hold x_c into a flat wall at x_e = 0.4 m, tool at height z_m (m), for n_steps control steps.
+
+    ``stiffness``: a wall stiffness config replacing the constant ``k_e_n_per_m`` (e.g. a
+    piecewise schedule); the expected force is the k_e in force at the end.
+    """
+    stiff = {"kind": "constant", "k_e_n_per_m": k_e_n_per_m} if stiffness is None else stiffness
     cfg = {"name": f"press-{contact}", "x_d_m": 0.42, "duration_s": n_steps / 500, "safety_force_n": 1e4,
-           "wall": {"x_e_m": 0.4, "stiffness": {"kind": "constant", "k_e_n_per_m": k_e_n_per_m}, "contact": contact},
+           "wall": {"x_e_m": 0.4, "stiffness": stiff, "contact": contact},
            "force": {"kind": "constant", "f_d_n": 50}, "motion": {"length_m": 0.0, "start_s": 0.0, "end_s": 1.0,
-                                                                  "z_start_m": 0.5}}
+                                                                  "z_start_m": z_m}}
     env = gym.make("FTI/ForceTracking-v0", scenario=cfg)
     env.reset(seed=0)
     action = np.array([(cfg["x_d_m"] - x_c_m) / env.unwrapped.x_dc_scale_m], np.float32)
@@ -53,12 +93,16 @@ def static_press(k_e_n_per_m: float, contact: str = "spring", x_c_m: float = 0.4
     mujoco.mj_jacSite(m, d, jacp, None, m.site("tool_tip").id)
     wall_generalized = d.qfrc_bias - d.actuator_force[:7] - d.qfrc_passive
     f_torques = -float(np.linalg.lstsq(jacp.T, wall_generalized, rcond=None)[0][0])
-    expected = k_e_n_per_m * info["penetration_m"]
-    return {"contact": contact, "k_e_n_per_m": k_e_n_per_m, "penetration_m": info["penetration_m"],
+    expected = info["k_e_n_per_m"] * info["penetration_m"]
+    return {"contact": contact, "k_e_n_per_m": info["k_e_n_per_m"], "penetration_m": info["penetration_m"],
+            "x_m": info["x_m"], "x_c_m": info["x_c_m"],
             "f_reported_n": info["f_measured_n"], "f_from_joint_torques_n": f_torques,
             "rel_error_reported": info["f_measured_n"] / expected - 1.0,
             "rel_error_torques": f_torques / expected - 1.0, "terminated": term,
-            "inner_loop_error_m": info["x_m"] - info["x_c_m"]}
+            "inner_loop_error_m": info["x_m"] - info["x_c_m"],
+            "static_stiffness_n_per_m": f_torques / (info["x_c_m"] - info["x_m"]),
+            "predicted_static_stiffness_n_per_m": inner_loop_static_stiffness_n_per_m(env),
+            "lambda_kg": arm_normal_mass_kg(env)}
 
 
 def report() -> str:

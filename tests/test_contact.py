@@ -1,5 +1,7 @@
 """The wall: static press against k_e, the stiffness switch, the profiles' penetration."""
 
+import math
+
 import gymnasium as gym
 import mujoco
 import numpy as np
@@ -10,15 +12,31 @@ from fti.plant_checks import free_space_tracking, static_press
 from fti_env.wall_profile import WallProfile
 
 
+@pytest.mark.parametrize("z_m", [0.3, 0.5, 0.7])  # the paper's path: start, middle, top
 @pytest.mark.parametrize("k_e", [1e3, 1e4, 1e5])
-def test_static_press_spring_reads_k_e_times_penetration(k_e):
-    r = static_press(k_e, "spring")
+def test_static_press_spring_force_and_inner_loop_stiffness(k_e, z_m):
+    r = static_press(k_e, "spring", z_m=z_m)
     assert r["penetration_m"] > 0 and not r["terminated"]
-    assert abs(r["rel_error_reported"]) < 0.005
-    # the force that the arm's joint torques balance agrees, independently of the wall model
+    # the force that the arm's joint torques balance is k_e times the penetration (independent of the wall model)
     assert abs(r["rel_error_torques"]) < 0.005
-    # and the inner loop yields in proportion to the force (arm stiffness about 8e4 N/m)
-    assert 5e4 < -r["f_reported_n"] / r["inner_loop_error_m"] < 1.2e5
+    # the inner loop yields as a spring of stiffness Lambda K_x K_v (derived in fti/plant_checks.py; Lambda from
+    # MuJoCo's mass matrix at the final pose); left: the slow null-space posture settling (k_null = 5 1/s), 1e-4
+    assert r["static_stiffness_n_per_m"] == pytest.approx(r["predicted_static_stiffness_n_per_m"], rel=1e-3)
+    # and with it the penetration of two springs in series, k_arm (x_c - x_e) / (k_arm + k_e), x_e = 0.4 m
+    k_arm = r["predicted_static_stiffness_n_per_m"]
+    assert r["penetration_m"] == pytest.approx(k_arm * (r["x_c_m"] - 0.4) / (k_arm + k_e), rel=1e-3)
+
+
+def test_static_press_after_a_stiffness_switch_balances_the_new_k_e():
+    """2e4 -> 1e4 N/m at 1 s, measured 2 s later: the physics applies the new k_e (joint-torque balance)
+    and the arm settles at the series-spring penetration of the new wall, deeper than on the old one."""
+    sched = {"kind": "piecewise", "k_e_n_per_m": [2.0e4, 1.0e4], "switch_times_s": [1.0]}
+    after = static_press(1.0e4, "spring", stiffness=sched)
+    before = static_press(2.0e4, "spring")
+    assert after["k_e_n_per_m"] == 1.0e4 and abs(after["rel_error_torques"]) < 0.005
+    k_arm = after["predicted_static_stiffness_n_per_m"]
+    for r, k_e in ((before, 2.0e4), (after, 1.0e4)):
+        assert r["penetration_m"] == pytest.approx(k_arm * (r["x_c_m"] - 0.4) / (k_arm + k_e), rel=1e-3)
 
 
 @pytest.mark.parametrize("k_e", [1e3, 1e4, 1e5])
@@ -38,9 +56,9 @@ def test_stiffness_switch_at_5s_shows_in_info():
         assert not term
         seen[round(info["t_s"], 3)] = (info["k_e_n_per_m"], info["f_true_n"], info["penetration_m"])
     assert seen[4.998][0] == 2e4 and seen[5.0][0] == 1e4
-    k, f, p = seen[5.0]
-    assert f == pytest.approx(k * p)
-    assert seen[4.998][1] > 1.5 * f  # the force drops at the switch: same penetration, half the stiffness
+    # the force drops at the switch: the tool moves by micrometres in a period, the stiffness halves
+    (_, f_old, p_old), (_, f_new, p_new) = seen[4.998], seen[5.0]
+    assert abs(p_new - p_old) < 0.02 * p_old and f_new / f_old == pytest.approx(0.5, rel=0.03)
 
 
 @pytest.mark.parametrize("cfg, points", [
@@ -65,6 +83,20 @@ def test_profile_offsets(cfg, points):
         assert prof.slope(s) == pytest.approx(numeric, abs=1e-6)
 
 
+def _offset_by_hand(cfg: dict, s: float) -> float:
+    """delta(s) from each kind's definition (configs/scenarios/README or the module docstring), not its code:
+    the triangles by linear interpolation through their three corners."""
+    if cfg["kind"] == "indent":
+        c, hw = cfg["center_m"], cfg["half_width_m"]
+        return float(np.interp(s, [c - hw, c, c + hw], [0.0, cfg["depth_m"], 0.0]))
+    if cfg["kind"] == "burr":
+        c, hw = cfg["center_m"], cfg["half_width_m"]
+        return float(np.interp(s, [c - hw, c, c + hw], [0.0, -cfg["height_m"], 0.0]))
+    if cfg["kind"] == "tilt":
+        return cfg["slope"] * s
+    return cfg["amplitude_m"] * math.sin(2.0 * math.pi * s / cfg["wavelength_m"] + cfg["phase_rad"])
+
+
 @pytest.mark.parametrize("profile", [
     {"kind": "indent", "depth_m": 0.01, "center_m": 0.2, "half_width_m": 0.1},
     {"kind": "burr", "height_m": 0.005, "center_m": 0.2, "half_width_m": 0.1},
@@ -79,19 +111,19 @@ def test_penetration_along_profile_in_env(profile):
                                                              "z_start_m": 0.3})
     env = gym.make("FTI/ForceTracking-v0", scenario=cfg)
     env.reset(seed=0)
-    prof = WallProfile.from_config(profile)
+    u = env.unwrapped
     checked = 0
     for k in range(3000):
         _, _, term, trunc, info = env.step(np.array([0.1], np.float32))  # x_c = 0.41
         assert not term
         if k % 250 == 0:
-            x_e = 0.4 + prof.offset(info["s_m"])
+            tip = u.data.site_xpos[u.model.site("tool_tip").id]  # the tool where MuJoCo has it
+            x_e = 0.4 + _offset_by_hand(profile, tip[2] - 0.3)  # s = z - z_start
             assert info["x_e_m"] == pytest.approx(x_e, abs=1e-12)
-            assert info["penetration_m"] == pytest.approx(info["x_m"] - x_e, abs=1e-12)
+            assert info["penetration_m"] == pytest.approx(tip[0] - x_e, abs=1e-12)
             if info["penetration_m"] > 0:
                 # MuJoCo's force at this state, from the tangent line taken at the step's start, matches
                 # the exact profile's k_e * p to within slope * (distance moved in one step) * k_e
-                u = env.unwrapped
                 mujoco.mj_forward(u.model, u.data)
                 applied = -u.data.actuator_force[u.model.actuator("wall_spring").id]
                 assert applied == pytest.approx(1e4 * info["penetration_m"], abs=0.3)

@@ -99,11 +99,13 @@ def test_seraji_tracks_across_switch_without_losing_contact():
 
 @pytest.mark.parametrize("cls", [JungHsiaBonitz, DuanVariableDamping], ids=lambda c: c.name)
 def test_adaptive_term_tracks_a_receding_wall(cls):
-    """Docstring: on a wall receding at v, Phi_ss = v and e_f,ss = 0."""
+    """Docstrings: on a wall receding at v, e_f,ss = 0 and x_dc' = -v; Jung: b (x_dc' + Phi) = 0, Phi_ss = v;
+    Duan: the damping b + b Phi / (x_dc' - eps) = 0, Phi_ss = v + eps."""
     ctrl = cls.from_preset("default")
     forces = run(ctrl, 1e4, plant_cls=RecedingWallPlant)
     assert abs(forces[-1] - F_D) < TOL_N
-    assert ctrl.trace()["phi_m_per_s"] == pytest.approx(RecedingWallPlant.v, rel=1e-3)
+    phi_ss = RecedingWallPlant.v + (ctrl.gains.eps_m_per_s if cls is DuanVariableDamping else 0.0)
+    assert ctrl.trace()["phi_m_per_s"] == pytest.approx(phi_ss, rel=1e-3)
 
 
 def test_admittance_pi_ramp_error_on_a_receding_wall():
@@ -113,11 +115,50 @@ def test_admittance_pi_ramp_error_on_a_receding_wall():
     assert F_D - forces[-1] == pytest.approx(RecedingWallPlant.v / ctrl.gains.k_i_m_per_n_s, rel=1e-3)
 
 
-def test_duan_equals_jung_away_from_rest():
-    """Delta_b v = b Phi v / (v + eps sgn v): with eps -> 0 the two laws give the same trajectory."""
-    jung = run(JungHsiaBonitz(JungHsiaBonitzGains(eta=0.01)), 1e4, n_steps=1000)
-    duan = run(DuanVariableDamping(DuanVariableDampingGains(sigma=0.01, eps_m_per_s=1e-12)), 1e4, n_steps=1000)
-    np.testing.assert_allclose(duan, jung, atol=1e-3)
+def test_duan_period_is_the_held_damping_ode_solved_by_scipy():
+    """One period of Duan's filter: m v' + b_n v = w with b_n = b + b Phi / (v + eps sgn v) held, w = f - f_d.
+
+    Checked against solve_ivp of that ODE (not the closed form the module uses), for a positive and a
+    negative held damping, and against Jung's period (damping b, the product b Phi held), which differs.
+    """
+    from scipy.integrate import solve_ivp
+
+    g = DuanVariableDampingGains(m_kg=1.0, b_n_s_per_m=400.0, sigma=0.01, eps_m_per_s=1e-3)
+    dt = 0.002
+    for phi, v0 in ((2e-3, 4e-3), (-1e-2, 4e-3)):  # b_n = 400 (1 + phi / 5e-3): 560 and -400 N s/m
+        ctrl = DuanVariableDamping(g)
+        ctrl.reset(dt, 0.2)
+        ctrl._started, ctrl.phi, ctrl.e_f_prev = True, phi, 0.0  # mid-episode state: Phi, no pending update
+        ctrl.filter.reset(0.01, v0)
+        obs = IdealPlant(1e4, F_D, X_D, x_e_m=X_E).reset()  # just contact: f = 0, e_f = 50 N
+        x_dc = ctrl.compute_x_dc(obs)
+        b_n = 400.0 + 400.0 * phi / (v0 + 1e-3)
+        w = -F_D
+        sol = solve_ivp(lambda t, y: [y[1], (w - b_n * y[1]) / 1.0], (0.0, dt), [0.01, v0], rtol=1e-12, atol=1e-15)
+        assert ctrl.b_t == pytest.approx(b_n, rel=1e-12)
+        assert x_dc == pytest.approx(sol.y[0, -1], rel=1e-9) and ctrl.filter.v == pytest.approx(sol.y[1, -1], rel=1e-9)
+        jung = JungHsiaBonitz(JungHsiaBonitzGains(m_kg=1.0, b_n_s_per_m=400.0, eta=0.01))
+        jung.reset(dt, 0.2)
+        jung._started, jung.phi, jung.e_f_prev = True, phi, 0.0
+        jung.filter.reset(0.01, v0)
+        assert abs(jung.compute_x_dc(obs) - x_dc) > 1e-6  # 1 um apart after one period: a different law
+
+
+def test_duan_diverges_where_jung_converges():
+    """The held damping, not the held product: eps = 1e-6 m/s on a soft wall lets b_n go hugely negative
+    near v = 0, and the filter grows by exp(|b_n| T / m) in a period; Jung's law settles on f_d."""
+    jung = run(JungHsiaBonitz(JungHsiaBonitzGains(eta=0.005)), 1e3)
+    assert abs(jung[-1] - F_D) < TOL_N
+    duan_ctrl = DuanVariableDamping(DuanVariableDampingGains(sigma=0.005, eps_m_per_s=1e-6))
+    plant = IdealPlant(k_e_n_per_m=1e3, f_d_n=F_D, x_d_m=X_D, x_e_m=X_E)
+    obs = plant.reset()
+    duan_ctrl.reset(plant.dt, plant.x_dc_scale_m)
+    b_min, saturated = math.inf, 0
+    for _ in range(N_STEPS):
+        obs = plant.step(duan_ctrl.act(obs))
+        b_min = min(b_min, duan_ctrl.b_t)
+        saturated += abs(duan_ctrl.x_dc) >= plant.x_dc_scale_m
+    assert b_min < -1e4 and saturated > 0  # the filter left the action range
 
 
 @pytest.mark.parametrize("cls", PEERS, ids=lambda c: c.name)

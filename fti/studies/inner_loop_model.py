@@ -3,7 +3,7 @@
 The arm is not the ideal plant: its inner loop (differential IK + computed torque,
 gains K_x, K_v of :class:`fti_env.arm.InnerLoop`) follows x_c with a lag, and the
 torques are held over the control period. Along the wall normal the model is the
-effective mass Lambda = 1/(J_x M^-1 J_x^T) (:func:`arm_normal_mass_kg`) under
+effective mass Lambda = 1/(J_x M^-1 J_x^T) (:func:`fti.plant_checks.arm_normal_mass_kg`) under
 
     x'' = K_v (K_x (x_c - x) - x') - f/Lambda,   f = k_e (x - x_e),
 
@@ -67,18 +67,3 @@ def inner_loop_max_stable_k0kf(gains: LeeBussGains, k_e_n_per_m: float, dt_s: fl
     g = _gains(gains)
     return _largest_stable(lambda k0kf: inner_loop_spectral_radius(g.replace(k_f=k0kf / g.k0_n_per_m),
                                                                    k_e_n_per_m, dt_s, lambda_kg, **inner))
-
-
-def arm_normal_mass_kg(env) -> float:
-    """Lambda = 1/(J_x M^-1 J_x^T): the arm's effective mass along the wall normal at its current pose."""
-    import mujoco
-
-    m, d = env.unwrapped.model, env.unwrapped.data
-    mujoco.mj_forward(m, d)
-    jac = np.zeros((3, m.nv))
-    mujoco.mj_jacSite(m, d, jac, None, m.site("tool_tip").id)
-    jx = jac[0].copy().reshape(1, -1)
-    minv_jx = np.zeros_like(jx)
-    mujoco.mj_solveM(m, d, minv_jx, jx)
-    return float(1.0 / (jx @ minv_jx.T).item())
-

@@ -26,7 +26,8 @@ from pathlib import Path
 import numpy as np
 
 from baselines.lee_buss import LeeBuss, LeeBussGains, paper_wall_k_e_n_per_m, sampled_equivalent_gains
-from fti.studies.inner_loop_model import arm_normal_mass_kg, inner_loop_max_stable_k0kf, inner_loop_spectral_radius
+from fti.plant_checks import arm_normal_mass_kg
+from fti.studies.inner_loop_model import inner_loop_max_stable_k0kf, inner_loop_spectral_radius
 from fti.studies.sampled_loop import (_gains, k0kf_limit_formula, limits_table, max_stable_k0kf, paper_dt_s,
                                       plot_limit_ratio, spectral_radius, steps_to_exceed, zoh_limit_ratio_peak)
 from fti_env.validation import positive
