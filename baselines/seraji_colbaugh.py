@@ -68,10 +68,14 @@ plant up to k_e of about 1.5e6 N/m at 500 Hz (spectral radius < 1), and
 converges on walls of 1e3 .. 1e5; its slowest pole is the filter's,
 about (k + k_e) / b (1.1 1/s at k_e = 1e3).
 
-Not implemented: the paper's direct adaptive scheme (a reference
-x_r = f(t) + k_p(t) e_f + k_d(t) e_f' with adaptation laws for f, k_p, k_d). Its
-adaptation laws could not be found in any source available here, so it is not
-stated or implemented rather than reconstructed from memory.
+Not implemented: the paper's direct adaptive scheme, the one that generates the
+reference "without the estimation" (Lee & Buss's summary). Its adaptation laws
+could not be read from any source available here: the stored documentation,
+web-page and code corpora were searched for the paper, its title and its
+direct/adaptive reference generator, and held only citations of it (Lee & Buss
+2008; an admittance-control survey), no equations. Its structure (which signals
+adapt, with which laws and gains) is therefore neither stated nor implemented,
+rather than reconstructed from memory.
 
 Reference: H. Seraji and R. Colbaugh (1997), "Force tracking in impedance
 control", The International Journal of Robotics Research 16(1): 97-117
