@@ -37,6 +37,7 @@ press against k_e (tolerance 1%).
 from __future__ import annotations
 
 import math
+from typing import ClassVar, Protocol
 
 import mujoco
 import numpy as np
@@ -44,76 +45,108 @@ import numpy as np
 IMPEDANCE_D = 0.1
 
 
+class ContactModel(Protocol):
+    """How a wall pushes back on the tool tip: the protocol every registered contact model follows.
+
+    ``enable`` sets the MjModel up for this model when a scenario starts (a fresh model from the
+    XML has no wall contact at all); ``disable`` undoes it; ``update`` refreshes the wall under the
+    tool (k_e(t) and the surface x_e(s), its slope dx_e/ds, at the tool's height z);
+    ``force_n`` is the normal force on the tool at the current state.
+    """
+
+    name: ClassVar[str]
+    supports_profiles: ClassVar[bool]
+
+    def __init__(self, model: mujoco.MjModel): ...
+
+    def enable(self, x_e_m: float) -> None: ...
+
+    def disable(self) -> None: ...
+
+    def update(self, d: mujoco.MjData, k_e_n_per_m: float, x_e_m: float, slope: float, z_m: float) -> None: ...
+
+    def force_n(self, d: mujoco.MjData, k_e_n_per_m: float, penetration_m: float) -> float: ...
+
+
+CONTACT_MODELS: dict[str, type[ContactModel]] = {}
+
+
+def register_contact(cls):
+    """Class decorator: make ``cls`` the contact model named ``cls.name``."""
+    if cls.name in CONTACT_MODELS:
+        raise ValueError(f"contact model {cls.name!r} is registered twice")
+    CONTACT_MODELS[cls.name] = cls
+    return cls
+
+
 def _place_wall(model: mujoco.MjModel, x_e_m: float) -> None:
     model.body_pos[model.body("wall").id, 0] = x_e_m
 
 
+@register_contact
 class SpringWallContact:
-    """The paper's spring wall (eq. 4) as a one-sided affine actuator."""
+    """The paper's spring wall (eq. 4) as a one-sided affine actuator; any profile."""
+
+    name: ClassVar[str] = "spring"
+    supports_profiles: ClassVar[bool] = True
 
     def __init__(self, model: mujoco.MjModel):
         self.m = model
         self.act = model.actuator("wall_spring").id
-        self.site = model.site("tool_tip").id
 
-    def enable(self, on: bool) -> None:
-        self.on = on
+    def enable(self, x_e_m: float) -> None:
+        """Zero force until the first ``update``; the wall body is placed for the picture only."""
         self.m.actuator_biasprm[self.act, :3] = 0.0
-
-    def place_visual(self, x_e_m: float) -> None:
         _place_wall(self.m, x_e_m)
 
-    def update(self, d: mujoco.MjData, sc, t_s: float, s_m: float) -> None:
-        """Refresh k_e(t) and the profile's tangent at the tool's distance s along the wall."""
-        if not self.on:
-            return
-        k_e = sc.wall.stiffness(t_s)
-        slope = sc.wall.profile.slope(s_m)
-        z = sc.motion.z_start_m + s_m
-        c = sc.wall.surface_m(s_m) - slope * z
+    def disable(self) -> None:
+        self.m.actuator_biasprm[self.act, :3] = 0.0
+
+    def update(self, d: mujoco.MjData, k_e_n_per_m: float, x_e_m: float, slope: float, z_m: float) -> None:
+        """The surface's tangent line at height z: ``x = x_e + slope (z' - z)``, stiffness k_e."""
+        c = x_e_m - slope * z_m
         self.m.actuator_gear[self.act, 2] = -slope
         bias = self.m.actuator_biasprm[self.act]
-        bias[0] = k_e * c
-        bias[1] = -k_e
+        bias[0] = k_e_n_per_m * c
+        bias[1] = -k_e_n_per_m
 
     def force_n(self, d: mujoco.MjData, k_e_n_per_m: float, penetration_m: float) -> float:
         """True normal force k_e(t) * max(0, x - x_e(s)) at the current state (N), eq. (4)."""
         return k_e_n_per_m * penetration_m if penetration_m > 0.0 else 0.0
 
 
+@register_contact
 class MujocoWallContact:
-    """Native MuJoCo contact with a solref calibrated to k_e (see the module docstring)."""
+    """Native MuJoCo contact with a solref calibrated to k_e (see the module docstring); flat walls only."""
+
+    name: ClassVar[str] = "mujoco"
+    supports_profiles: ClassVar[bool] = False
 
     def __init__(self, model: mujoco.MjModel):
         self.m = model
         self.wall_geom = model.geom("wall").id
         self.tip_geom = model.geom("tool_tip").id
-        self.site = model.site("tool_tip").id
         # MuJoCo regularises a contact with R = (1 - d) / d * A_approx, where A_approx is built from
         # the bodies' inverse weights at qpos0 (efc_diagApprox), not from the current mass matrix.
         self.inv_mass_approx = float(model.body_invweight0[model.geom_bodyid[self.tip_geom], 0])
         self._res = np.zeros(6)
-        self.on = False
 
-    def enable(self, on: bool, x_e_m: float) -> None:
+    def enable(self, x_e_m: float) -> None:
         m = self.m
-        self.on = on
-        flag = int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
-        if on:
-            _place_wall(m, x_e_m)
-            m.opt.disableflags &= ~flag
-            m.geom_solimp[self.wall_geom, :3] = (IMPEDANCE_D, IMPEDANCE_D, 0.001)
-            m.geom_solimp[self.tip_geom, :3] = (IMPEDANCE_D, IMPEDANCE_D, 0.001)
-            m.geom_margin[self.wall_geom] = 0.0
-        else:
-            m.opt.disableflags |= flag
+        _place_wall(m, x_e_m)
+        m.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+        m.geom_solimp[self.wall_geom, :3] = (IMPEDANCE_D, IMPEDANCE_D, 0.001)
+        m.geom_solimp[self.tip_geom, :3] = (IMPEDANCE_D, IMPEDANCE_D, 0.001)
+        m.geom_margin[self.wall_geom] = 0.0
 
-    def update(self, d: mujoco.MjData, sc, t_s: float, s_m: float) -> None:
-        if not self.on:
-            return
-        k_acc = sc.wall.stiffness(t_s) * (1.0 - IMPEDANCE_D) * self.inv_mass_approx
+    def disable(self) -> None:
+        self.m.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+
+    def update(self, d: mujoco.MjData, k_e_n_per_m: float, x_e_m: float, slope: float, z_m: float) -> None:
+        """Refresh the solref for k_e (the wall is the flat box placed by ``enable``)."""
+        k_acc = k_e_n_per_m * (1.0 - IMPEDANCE_D) * self.inv_mass_approx
         # critical damping c = 2 sqrt(k_e / A) in force units, mapped like the stiffness
-        b_acc = 2.0 * (1.0 - IMPEDANCE_D) * math.sqrt(sc.wall.stiffness(t_s) * self.inv_mass_approx)
+        b_acc = 2.0 * (1.0 - IMPEDANCE_D) * math.sqrt(k_e_n_per_m * self.inv_mass_approx)
         solref = (-k_acc, -b_acc)
         self.m.geom_solref[self.wall_geom] = solref
         self.m.geom_solref[self.tip_geom] = solref

@@ -27,6 +27,12 @@ import numpy as np
 from fti_env.validation import as_float, check_keys, non_negative, positive
 
 
+def lowpass_alpha(cutoff_hz: float, period_s: float) -> float:
+    """Gain of a first-order low-pass sampled exactly at ``period_s``: ``y += alpha (u - y)``,
+    ``alpha = 1 - exp(-2 pi f_c T)`` (the sensor's filter, and the de_f/dt filter of the envs)."""
+    return 1.0 - math.exp(-2.0 * math.pi * cutoff_hz * period_s)
+
+
 @dataclass(frozen=True)
 class SensorModel:
     bias_n: float = 0.0
@@ -61,7 +67,7 @@ class ForceSensor:
 
     def __init__(self, model: SensorModel, period_s: float):
         self.model = model
-        self._alpha = 1.0 if model.lowpass_hz is None else 1.0 - math.exp(-2.0 * math.pi * model.lowpass_hz * period_s)
+        self._alpha = 1.0 if model.lowpass_hz is None else lowpass_alpha(model.lowpass_hz, period_s)
         self._state: float | None = None
 
     def reset(self) -> None:

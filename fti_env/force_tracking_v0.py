@@ -73,6 +73,7 @@ swaps the scenario for one episode.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import gymnasium as gym
@@ -83,18 +84,32 @@ from gymnasium.utils import EzPickle
 
 from fti_env import observation as obs_layout
 from fti_env.arm import N_JOINTS, InnerLoop, load_model, solve_start_pose
-from fti_env.contact import MujocoWallContact, SpringWallContact
-from fti_env.force_sensor import ForceSensor
+from fti_env.force_sensor import ForceSensor, lowpass_alpha
 from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
 from fti_env.scenario_family import ScenarioFamily
 from fti_env.validation import ConfigError, as_int, non_negative, positive
+from fti_env.wall import PhysicalWall, WallState
 
 MAX_JOINT_SPEED_RAD_S = 50.0
-JOINT_LIMIT_MARGIN_RAD = 1e-3
+
+
+@dataclass(slots=True)
+class Sample:
+    """What one control instant measured (after the physics of a step, or at reset)."""
+
+    f_true_n: float = 0.0
+    f_measured_n: float = 0.0
+    f_d_n: float = 0.0
+    diverged: bool = False
 
 
 class ForceTrackingEnv(gym.Env, EzPickle):
+    """See the module docstring. ``step`` runs the stages of dm_control's ``Task``:
+    :meth:`_before_step` (action to the inner loop's command), :meth:`_physics` (the substeps),
+    :meth:`_after_step` (time, wall state, force, sensor, force error), :meth:`_observation`,
+    :meth:`_reward` and :meth:`_termination`."""
+
     metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
 
     def __init__(self, scenario: Any = "paper/fig6", x_dc_scale_m: float = 0.2, de_f_cutoff_hz: float = 50.0,
@@ -118,8 +133,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, int(height))
         self.inner = InnerLoop(self.model)
         self._site = self.model.site("tool_tip").id
-        self._spring = SpringWallContact(self.model)
-        self._native = MujocoWallContact(self.model)
+        self.wall = PhysicalWall(self.model)
         self._start_pose_cache: dict[tuple[float, float], np.ndarray] = {}
         self._vel6 = np.zeros(6)
         self._p_c = np.zeros(3)
@@ -145,13 +159,11 @@ class ForceTrackingEnv(gym.Env, EzPickle):
             self._start_pose_cache[key] = solve_start_pose(self.model, np.array([x, 0.0, z]))
         return self._start_pose_cache[key]
 
-    def _wall_state(self, t_s: float) -> None:
-        """The tool against the wall now: x, s, x_e(s), k_e(t) and the penetration x - x_e(s)."""
-        sc = self.scenario
-        x, _, z = self.data.site_xpos[self._site]
-        s = z - sc.motion.z_start_m
-        x_e = sc.wall.surface_m(s)
-        self._ws = (x, s, x_e, sc.wall.stiffness(t_s), x - x_e)
+    def _measure(self, f_d: float) -> Sample:
+        """The wall state, the true and the measured force, and the force error at the current state."""
+        ws = self._ws = self.wall.state(self.data, self._t)
+        f_true = self.wall.force_n(self.data, ws)
+        return Sample(f_true, self._sensor.measure(f_true, self.np_random), f_d)
 
     # ------------------------------------------------------------------ API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -171,11 +183,9 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         q0 = self._start_pose(x0, z0)
         d.qpos[:N_JOINTS] = q0
         self.inner.q_posture = q0.copy()
-        self._spring.enable(sc.wall.contact == "spring")
-        self._native.enable(sc.wall.contact == "mujoco", sc.wall.x_e_m)
-        self._spring.place_visual(sc.wall.x_e_m)
+        self.wall.enable(sc.wall, z0)
         self._sensor = ForceSensor(sc.sensor, sc.control_period_s)
-        self._de_alpha = 1.0 - math.exp(-2.0 * math.pi * self.de_f_cutoff_hz * sc.control_period_s)
+        self._de_alpha = lowpass_alpha(self.de_f_cutoff_hz, sc.control_period_s)
         self._t = 0.0
         self._k = 0
         self._last_action = 0.0
@@ -183,20 +193,35 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._had_contact = False
         self._no_contact_s = 0.0
         self._terminated = False
-        self._contact = self._native if sc.wall.contact == "mujoco" else self._spring
         self._t_tol = 0.5 / sc.physics_hz
         mujoco.mj_forward(m, d)
-        self._contact.update(d, sc, 0.0, 0.0)
+        self.wall.update(d, 0.0, 0.0)
         mujoco.mj_step1(m, d)
-        self._wall_state(0.0)
-        f_true = self._contact.force_n(d, self._ws[3], self._ws[4])
-        f_meas = self._sensor.measure(f_true, self.np_random)
-        self._e_f = sc.force(0.0) - f_meas
+        smp = self._sample = self._measure(sc.force(0.0))
+        self._e_f = smp.f_d_n - smp.f_measured_n
         self._de_f = 0.0
-        self._write_obs(f_meas, sc.force(0.0))
-        return self._obs.copy(), self._info(f_true, f_meas, sc.force(0.0), 0.0, 0.0, 0.0, False)
+        obs = self._observation()
+        return obs, self._info(smp, 0.0, 0.0, 0.0, False)
 
     def step(self, action):
+        a_raw = self._check_action(action)
+        a = self._before_step(a_raw)
+        self._physics()
+        smp = self._sample = self._after_step()
+        obs = self._observation()
+        reason = self._termination(smp)
+        terminated = reason is not None
+        self._terminated = terminated
+        truncated = (not terminated) and self._k >= self.scenario.n_control_steps
+        r_force, r_smooth, r_term = self._reward(smp, a, terminated)
+        self._last_action = a
+        info = self._info(smp, r_force, r_smooth, r_term, a != a_raw)
+        if terminated:
+            info["termination_reason"] = reason
+        return obs, r_force + r_smooth + r_term, terminated, truncated, info
+
+    # ------------------------------------------------------------------ stages
+    def _check_action(self, action) -> float:
         a = np.asarray(action, dtype=np.float64).reshape(-1)
         if a.shape != (1,):
             raise ValueError(f"action: expected shape (1,), got {np.shape(action)}")
@@ -205,89 +230,94 @@ class ForceTrackingEnv(gym.Env, EzPickle):
             raise ValueError(f"action: must be finite, got {a_raw}")
         if self._terminated:
             raise RuntimeError("step() called on a terminated episode; call reset() first")
-        a_val = min(1.0, max(-1.0, a_raw))
+        return a_raw
+
+    def _before_step(self, a_raw: float) -> float:
+        """Clip the action, set x_c = x_d - x_dc and the inner loop's torques; the wall for the physics."""
+        a = min(1.0, max(-1.0, a_raw))
         sc = self.scenario
-        m, d = self.model, self.data
-        site_pos = d.site_xpos[self._site]
+        d = self.data
         s_d, v_s, _ = sc.motion(self._t)
-        self._x_dc = a_val * self.x_dc_scale_m
+        self._x_dc = a * self.x_dc_scale_m
         self._p_c[0] = sc.x_d_m - self._x_dc
         self._p_c[2] = sc.motion.z_start_m + s_d
         self._v_ff[2] = v_s
-        contact = self._contact
-        contact.update(d, sc, self._t, site_pos[2] - sc.motion.z_start_m)
+        self.wall.update(d, self._t, self.wall.s_m(d))
         d.ctrl[:N_JOINTS] = self.inner.torques(d, self._p_c, self._v_ff)
+        return a
+
+    def _physics(self) -> None:
+        """The control period's physics substeps, torques held; positions and velocities current after."""
+        m, d, n = self.model, self.data, self.scenario.substeps
         mujoco.mj_step2(m, d)
-        if sc.substeps > 1:
-            mujoco.mj_step(m, d, sc.substeps - 1)
+        if n > 1:
+            mujoco.mj_step(m, d, n - 1)
         mujoco.mj_step1(m, d)
+
+    def _after_step(self) -> Sample:
+        """Advance the clock; unless the state diverged, measure the force and update e_f and de_f/dt."""
+        sc = self.scenario
+        d = self.data
         self._k += 1
         t = self._t = self._k * sc.control_period_s
         f_d = sc.force(t)
-
-        reason = None
         speed2 = float(np.dot(d.qvel, d.qvel))
         # MuJoCo resets the state itself (time back to 0) when it meets NaN/inf: check both
         if not speed2 < MAX_JOINT_SPEED_RAD_S**2 or d.time < t - self._t_tol:
-            reason = "diverged"
-            f_true = f_meas = 0.0
-        else:
-            self._wall_state(t)
-            f_true = contact.force_n(d, self._ws[3], self._ws[4])
-            f_meas = self._sensor.measure(f_true, self.np_random)
-            e_f = f_d - f_meas
-            self._de_f += self._de_alpha * ((e_f - self._e_f) / sc.control_period_s - self._de_f)
-            self._e_f = e_f
-            self._write_obs(f_meas, f_d)
-            if f_true > sc.safety_force_n:
-                reason = "safety_limit"
-            elif f_true > 0.0:
-                self._had_contact = True
-                self._no_contact_s = 0.0
-            elif self._had_contact:
-                self._no_contact_s += sc.control_period_s
-                if self._no_contact_s > sc.contact_loss_limit_s:
-                    reason = "contact_lost"
-            if reason is None and d.nl > 0:  # a joint within its margin (1e-3 rad) of a limit
-                reason = "joint_limit"
+            return Sample(0.0, 0.0, f_d, diverged=True)
+        smp = self._measure(f_d)
+        e_f = f_d - smp.f_measured_n
+        self._de_f += self._de_alpha * ((e_f - self._e_f) / sc.control_period_s - self._de_f)
+        self._e_f = e_f
+        return smp
 
-        terminated = reason is not None
-        self._terminated = terminated
-        truncated = (not terminated) and self._k >= sc.n_control_steps
-        r_force = -min(abs(f_d - f_true) / f_d, 2.0)
-        r_smooth = -self.smooth_weight * (a_val - self._last_action) ** 2
-        r_term = -self.termination_penalty if terminated else 0.0
-        self._last_action = a_val
-        info = self._info(f_true, f_meas, f_d, r_force, r_smooth, r_term, a_val != a_raw)
-        if terminated:
-            info["termination_reason"] = reason
-        return self._obs.copy(), r_force + r_smooth + r_term, terminated, truncated, info
+    def _observation(self) -> np.ndarray:
+        """The observation (:mod:`fti_env.observation`); after a divergence, the last finite one."""
+        if not self._sample.diverged:
+            sc = self.scenario
+            d = self.data
+            mujoco.mj_objectVelocity(self.model, d, mujoco.mjtObj.mjOBJ_SITE, self._site, self._vel6, 0)
+            pos = d.site_xpos[self._site]
+            obs_layout.write(self._obs, {
+                "f_n": self._sample.f_measured_n, "f_d_n": self._sample.f_d_n, "e_f_n": self._e_f,
+                "de_f_dt_n_per_s": self._de_f, "x_m": pos[0], "xdot_m_per_s": self._vel6[3],
+                "s_m": pos[2] - sc.motion.z_start_m, "sdot_m_per_s": self._vel6[5], "x_d_m": sc.x_d_m,
+                "x_dc_m": self._x_dc, "phase": min(1.0, self._t / sc.duration_s),
+            })
+        return self._obs.copy()
 
-    def _write_obs(self, f_meas: float, f_d: float) -> None:
+    def _termination(self, smp: Sample) -> str | None:
+        """The termination reason, or None; tracks contact for ``contact_lost``."""
+        if smp.diverged:
+            return "diverged"
         sc = self.scenario
-        d = self.data
-        mujoco.mj_objectVelocity(self.model, d, mujoco.mjtObj.mjOBJ_SITE, self._site, self._vel6, 0)
-        pos = d.site_xpos[self._site]
-        o = self._obs
-        o[0] = f_meas
-        o[1] = f_d
-        o[2] = self._e_f
-        o[3] = self._de_f
-        o[4] = pos[0]
-        o[5] = self._vel6[3]
-        o[6] = pos[2] - sc.motion.z_start_m
-        o[7] = self._vel6[5]
-        o[8] = sc.x_d_m
-        o[9] = self._x_dc
-        o[10] = min(1.0, self._t / sc.duration_s)
+        if smp.f_true_n > sc.safety_force_n:
+            return "safety_limit"
+        if smp.f_true_n > 0.0:
+            self._had_contact = True
+            self._no_contact_s = 0.0
+        elif self._had_contact:
+            self._no_contact_s += sc.control_period_s
+            if self._no_contact_s > sc.contact_loss_limit_s:
+                return "contact_lost"
+        if self.data.nl > 0:  # a joint within its margin of a limit (the MJCF's joint margin, 1e-3 rad)
+            return "joint_limit"
+        return None
 
-    def _info(self, f_true, f_meas, f_d, r_force, r_smooth, r_term, clipped) -> dict:
-        x, s, x_e, k_e, p = self._ws
+    def _reward(self, smp: Sample, a: float, terminated: bool) -> tuple[float, float, float]:
+        """(reward_force, reward_smooth, reward_terminal), see the module docstring."""
+        r_force = -min(abs(smp.f_d_n - smp.f_true_n) / smp.f_d_n, 2.0)
+        r_smooth = -self.smooth_weight * (a - self._last_action) ** 2
+        r_term = -self.termination_penalty if terminated else 0.0
+        return r_force, r_smooth, r_term
+
+    def _info(self, smp: Sample, r_force, r_smooth, r_term, clipped) -> dict:
+        ws: WallState = self._ws
         x_d = self.scenario.x_d_m
         return {
-            "t_s": self._t, "f_true_n": f_true, "f_measured_n": f_meas, "f_d_n": f_d,
-            "k_e_n_per_m": k_e, "x_e_m": x_e, "penetration_m": p,
-            "x_m": x, "s_m": s, "x_c_m": x_d - self._x_dc, "x_dc_m": self._x_dc,
+            "t_s": self._t, "f_true_n": smp.f_true_n, "f_measured_n": smp.f_measured_n, "f_d_n": smp.f_d_n,
+            "k_e_n_per_m": ws.k_e_n_per_m, "x_e_m": ws.x_e_m, "penetration_m": ws.penetration_m,
+            "x_m": ws.x_m, "s_m": ws.s_m, "x_c_m": x_d - self._x_dc, "x_dc_m": self._x_dc,
             "reward_force": r_force, "reward_smooth": r_smooth, "reward_terminal": r_term,
             "action_clipped": clipped,
         }

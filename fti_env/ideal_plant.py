@@ -9,12 +9,12 @@ both: this plant isolates the force law and its sampling from arm dynamics.
 
 from __future__ import annotations
 
-import math
 from typing import Callable
 
 import numpy as np
 
 from fti_env import observation as obs_layout
+from fti_env.force_sensor import lowpass_alpha
 from fti_env.validation import as_float, positive
 
 
@@ -28,7 +28,7 @@ class IdealPlant:
         self.x_e_m = as_float("x_e_m", x_e_m)
         self.dt = 1.0 / positive("control_hz", control_hz)
         self.x_dc_scale_m = positive("x_dc_scale_m", x_dc_scale_m)
-        self._alpha = 1.0 - math.exp(-2.0 * math.pi * positive("de_f_cutoff_hz", de_f_cutoff_hz) * self.dt)
+        self._alpha = lowpass_alpha(positive("de_f_cutoff_hz", de_f_cutoff_hz), self.dt)
         self.x0_m = self.x_e_m if x0_m is None else as_float("x0_m", x0_m)
 
     def force_n(self, x_m: float, t_s: float) -> float:
@@ -61,13 +61,9 @@ class IdealPlant:
         return self._obs()
 
     def _obs(self) -> np.ndarray:
-        o = np.zeros(obs_layout.SIZE, dtype=np.float32)
-        o[obs_layout.IDX["f_n"]] = self.f
-        o[obs_layout.IDX["f_d_n"]] = self.f_d(self.t)
-        o[obs_layout.IDX["e_f_n"]] = self.e_f
-        o[obs_layout.IDX["de_f_dt_n_per_s"]] = self.de_f
-        o[obs_layout.IDX["x_m"]] = self.x
-        o[obs_layout.IDX["xdot_m_per_s"]] = self.xdot
-        o[obs_layout.IDX["x_d_m"]] = self.x_d_m
-        o[obs_layout.IDX["x_dc_m"]] = self.x_dc
-        return o
+        """The env's layout; the plant has no motion along the wall and no episode length (s, phase: 0)."""
+        return obs_layout.write(np.zeros(obs_layout.SIZE, dtype=np.float32), {
+            "f_n": self.f, "f_d_n": self.f_d(self.t), "e_f_n": self.e_f, "de_f_dt_n_per_s": self.de_f,
+            "x_m": self.x, "xdot_m_per_s": self.xdot, "s_m": 0.0, "sdot_m_per_s": 0.0, "x_d_m": self.x_d_m,
+            "x_dc_m": self.x_dc, "phase": 0.0,
+        })

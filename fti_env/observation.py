@@ -29,6 +29,15 @@ IDX = {name: i for i, name in enumerate(FIELDS)}
 SIZE = len(FIELDS)
 
 
+def write(out: np.ndarray, values: dict[str, float]) -> np.ndarray:
+    """Write every field of the layout into ``out`` by name; a missing or unknown name is a KeyError."""
+    if values.keys() != IDX.keys():
+        raise KeyError(f"observation fields: expected {list(FIELDS)}, got {list(values)}")
+    for name, value in values.items():
+        out[IDX[name]] = value
+    return out
+
+
 def as_dict(obs: np.ndarray) -> dict[str, float]:
     """The observation as ``{name: value}`` (for logging and tests)."""
     return {name: float(obs[i]) for i, name in enumerate(FIELDS)}

@@ -28,14 +28,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from fti_env.contact import CONTACT_MODELS
 from fti_env.desired_force import DesiredForce
 from fti_env.force_sensor import SensorModel
 from fti_env.motion import Motion
 from fti_env.validation import ConfigError, as_float, as_int, check_keys, choice, positive
-from fti_env.wall_profile import WallProfile
+from fti_env.wall_profile import Flat, WallProfile
 from fti_env.wall_stiffness import StiffnessSchedule
 
-CONTACT_MODELS = ("spring", "mujoco")
 INITIAL_KINDS = ("just_contact", "approach")
 _KEYS = ["name", "description", "wall", "force", "x_d_m", "motion", "initial", "duration_s", "control_hz",
          "physics_hz", "sensor", "safety_force_n", "contact_loss_limit_s"]
@@ -45,8 +45,8 @@ _KEYS = ["name", "description", "wall", "force", "x_d_m", "motion", "initial", "
 class Wall:
     x_e_m: float
     stiffness: StiffnessSchedule
-    profile: WallProfile = field(default_factory=WallProfile)
-    contact: str = "spring"
+    profile: WallProfile = field(default_factory=Flat)
+    contact: str = "spring"  # a name in fti_env.contact.CONTACT_MODELS
 
     def surface_m(self, s_m: float) -> float:
         """x_e(s): the surface's position along +x at distance s along the wall (m)."""
@@ -100,10 +100,10 @@ class Scenario:
             x_e_m=as_float("wall.x_e_m", w["x_e_m"], low=0.3, high=0.5),
             stiffness=StiffnessSchedule.from_config(w["stiffness"]),
             profile=WallProfile.from_config(w.get("profile")),
-            contact=choice("wall.contact", w.get("contact", "spring"), CONTACT_MODELS),
+            contact=choice("wall.contact", w.get("contact", "spring"), list(CONTACT_MODELS)),
         )
-        if wall.contact == "mujoco" and wall.profile.kind != "flat":
-            raise ConfigError(f"wall.profile.kind: the 'mujoco' contact model supports only 'flat', "
+        if not CONTACT_MODELS[wall.contact].supports_profiles and wall.profile.kind != "flat":
+            raise ConfigError(f"wall.profile.kind: the {wall.contact!r} contact model supports only 'flat', "
                               f"got {wall.profile.kind!r} (use contact: spring)")
         init = cfg.get("initial", {"kind": "just_contact"})
         if not isinstance(init, dict) or "kind" not in init:

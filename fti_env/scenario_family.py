@@ -9,7 +9,7 @@ with a family draws one member from the env's ``np_random``:
 | ``k_e_n_per_m: [lo, hi]`` | wall stiffness | log-uniform |
 | ``stiffness_switch_probability`` | chance of one abrupt k_e switch at a time uniform over the middle half | Bernoulli |
 | ``stiffness_switch_ratio: [lo, hi]`` | new k_e / old k_e at the switch (the paper's Fig. 8 halves it) | log-uniform |
-| ``profiles: [...]`` | surface profiles to pick from | uniform choice; parameters drawn as in ``_draw_profile`` |
+| ``profiles: {kind: {param: [lo, hi]}}`` | surface profiles to pick from, each with its parameters' ranges | uniform choice of kind (in file order); each ranged parameter uniform, a number fixed, one left out at the kind's default (:meth:`fti_env.wall_profile.WallProfile.draw`) |
 | ``f_d_n: [lo, hi]`` | desired force level | uniform |
 | ``force_kinds: [...]`` | f_d(t) shapes: constant, step, ramp, sine | uniform choice |
 | ``x_e_offset_m: [lo, hi]`` | true wall location minus the nominal 0.4 m | uniform |
@@ -28,7 +28,7 @@ import numpy as np
 from fti_env.desired_force import FORCE_KINDS
 from fti_env.scenario import Scenario
 from fti_env.validation import ConfigError, as_float, check_keys, choice, float_list
-from fti_env.wall_profile import PROFILE_KINDS
+from fti_env.wall_profile import profile_class
 
 X_E_NOMINAL_M = 0.4
 _FAMILY_KEYS = ["k_e_n_per_m", "stiffness_switch_probability", "stiffness_switch_ratio", "profiles", "f_d_n", "force_kinds",
@@ -54,6 +54,7 @@ class ScenarioFamily:
     stiffness_switch_probability: float
     stiffness_switch_ratio: tuple[float, float]
     profiles: tuple[str, ...]
+    profile_ranges: dict
     f_d_n: tuple[float, float]
     force_kinds: tuple[str, ...]
     x_e_offset_m: tuple[float, float]
@@ -67,8 +68,7 @@ class ScenarioFamily:
         try:
             cfg = check_keys(source, cfg, ["name", "description", "family", "base"], required=["family"])
             f = check_keys("family", cfg["family"], _FAMILY_KEYS, required=_FAMILY_KEYS)
-            for i, p in enumerate(f["profiles"] if isinstance(f["profiles"], list) else [None]):
-                choice(f"family.profiles[{i}]", p, PROFILE_KINDS)
+            profile_ranges = _profile_ranges(f["profiles"])
             for i, k in enumerate(f["force_kinds"] if isinstance(f["force_kinds"], list) else [None]):
                 choice(f"family.force_kinds[{i}]", k, FORCE_KINDS)
             base = dict(cfg.get("base") or {})
@@ -82,7 +82,7 @@ class ScenarioFamily:
                                                           f["stiffness_switch_probability"]),
                 stiffness_switch_ratio=_range("family.stiffness_switch_ratio", f["stiffness_switch_ratio"],
                                               positive_values=True),
-                profiles=tuple(f["profiles"]), f_d_n=_range("family.f_d_n", f["f_d_n"], positive_values=True),
+                profiles=tuple(profile_ranges), profile_ranges=profile_ranges, f_d_n=_range("family.f_d_n", f["f_d_n"], positive_values=True),
                 force_kinds=tuple(f["force_kinds"]),
                 x_e_offset_m=_range("family.x_e_offset_m", f["x_e_offset_m"]),
                 x_d_depth_m=_range("family.x_d_depth_m", f["x_d_depth_m"]),
@@ -97,7 +97,7 @@ class ScenarioFamily:
 
     def sample(self, rng: np.random.Generator, name: str | None = None) -> Scenario:
         """Draw one concrete scenario from the family."""
-        duration = float(self.base.get("duration_s", 10.0))
+        duration = float(self.base.get("duration_s", Scenario.duration_s))
         lo, hi = self.k_e_n_per_m
         k_e = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
         if rng.uniform() < self.stiffness_switch_probability:
@@ -107,7 +107,8 @@ class ScenarioFamily:
             stiffness = {"kind": "piecewise", "k_e_n_per_m": [k_e, k_e2], "switch_times_s": [t_sw]}
         else:
             stiffness = {"kind": "constant", "k_e_n_per_m": k_e}
-        profile = _draw_profile(str(rng.choice(self.profiles)), rng)
+        kind = str(rng.choice(self.profiles))
+        profile = profile_class(kind).draw(self.profile_ranges[kind], rng)
         f_d = float(rng.uniform(*self.f_d_n))
         force = _draw_force(str(rng.choice(self.force_kinds)), f_d, duration, rng)
         sensor = "ideal"
@@ -125,20 +126,13 @@ class ScenarioFamily:
         return Scenario.from_config(cfg, source=self.name)
 
 
-def _draw_profile(kind: str, rng: np.random.Generator) -> dict:
-    u = rng.uniform
-    if kind == "flat":
-        return {"kind": "flat"}
-    if kind == "indent":
-        return {"kind": "indent", "depth_m": u(0.002, 0.01), "center_m": u(0.1, 0.3), "half_width_m": u(0.05, 0.1)}
-    if kind == "burr":
-        return {"kind": "burr", "height_m": u(0.001, 0.005), "center_m": u(0.1, 0.3), "half_width_m": u(0.05, 0.1)}
-    if kind == "tilt":
-        return {"kind": "tilt", "slope": u(-0.05, 0.05)}
-    if kind == "sinusoid":
-        return {"kind": "sinusoid", "amplitude_m": u(0.0005, 0.003), "wavelength_m": u(0.08, 0.2),
-                "phase_rad": u(0, 2 * math.pi)}
-    return {"kind": "step", "height_m": u(0.001, 0.003), "position_m": u(0.1, 0.3)}
+def _profile_ranges(cfg) -> dict[str, dict]:
+    """``{kind: {param: (lo, hi) | value}}`` from the family's ``profiles`` mapping."""
+    if not isinstance(cfg, dict) or not cfg:
+        raise ConfigError("family.profiles: expected a non-empty mapping {kind: {param: [low, high], ...}}, "
+                          f"got {cfg!r}")
+    return {str(kind): profile_class(kind, "family.profiles").parse_ranges(ranges, f"family.profiles.{kind}")
+            for kind, ranges in cfg.items()}
 
 
 def _draw_force(kind: str, f_d: float, duration: float, rng: np.random.Generator) -> dict:

@@ -11,96 +11,267 @@ fixed for the paper suite: a triangular indent 10 mm deep and a triangular burr
 5 mm high, each 0.2 m wide (slopes 0.1 and 0.05) and centred at s = 0.2 m, the
 middle of the 0.4 m move, which the motion reaches at t = 5 s.
 
-| kind      | parameters (SI)                              | delta(s)                                   |
-|-----------|----------------------------------------------|--------------------------------------------|
-| flat      | -                                            | 0                                          |
-| indent    | depth_m, center_m, half_width_m              | +depth * max(0, 1 - abs(s - center)/half_width) |
-| burr      | height_m, center_m, half_width_m             | -height * max(0, 1 - abs(s - center)/half_width) |
-| tilt      | slope (dx/ds, dimensionless)                 | slope * s                                  |
-| sinusoid  | amplitude_m, wavelength_m, phase_rad         | amplitude * sin(2 pi s / wavelength + phase) |
-| step      | height_m, position_m                         | -height for s >= position (a step toward the tool), else 0 |
+| kind      | parameters (SI) [defaults]                           | delta(s)                                   |
+|-----------|------------------------------------------------------|--------------------------------------------|
+| flat      | -                                                    | 0                                          |
+| indent    | depth_m [0.01], center_m [0.2], half_width_m [0.1]   | +depth * max(0, 1 - abs(s - center)/half_width) |
+| burr      | height_m [0.005], center_m [0.2], half_width_m [0.1] | -height * max(0, 1 - abs(s - center)/half_width) |
+| tilt      | slope [0.05] (dx/ds, dimensionless)                  | slope * s                                  |
+| sinusoid  | amplitude_m [0.002], wavelength_m [0.1], phase_rad [0] | amplitude * sin(2 pi s / wavelength + phase) |
+| step      | height_m [0.003], position_m [0.2]                   | -height for s >= position (a step toward the tool), else 0 |
+
+Each kind is one class below, registered under its ``kind`` name with
+:func:`register_profile`: it owns its parameters (dataclass fields with their
+defaults), their bounds (``LIMITS``), ``offset``, ``slope``, its kinks and its
+random draw (:meth:`WallProfile.draw`, whose ranges are data in the family YAML,
+:mod:`fti_env.scenario_family`). Adding a kind is one class here plus its ranges
+in ``configs/scenarios/random/*.yaml``.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any, ClassVar
 
-from fti_env.validation import ConfigError, as_float, check_keys, choice, non_negative, positive
+import numpy as np
 
-PROFILE_KINDS = ("flat", "indent", "burr", "tilt", "sinusoid", "step")
+from fti_env.validation import ConfigError, as_float, check_keys, choice, float_list
 
-_PARAMS = {
-    "flat": {},
-    "indent": {"depth_m": 0.010, "center_m": 0.2, "half_width_m": 0.1},
-    "burr": {"height_m": 0.005, "center_m": 0.2, "half_width_m": 0.1},
-    "tilt": {"slope": 0.05},
-    "sinusoid": {"amplitude_m": 0.002, "wavelength_m": 0.1, "phase_rad": 0.0},
-    "step": {"height_m": 0.003, "position_m": 0.2},
-}
+_PROFILES: dict[str, type["WallProfile"]] = {}
+
+
+def register_profile(cls: type["WallProfile"]) -> type["WallProfile"]:
+    """Class decorator: make ``cls`` the profile of kind ``cls.kind``."""
+    if cls.kind in _PROFILES:
+        raise ValueError(f"wall profile kind {cls.kind!r} is registered twice")
+    _PROFILES[cls.kind] = cls
+    return cls
+
+
+def profile_kinds() -> tuple[str, ...]:
+    """The registered profile kinds, in registration order."""
+    return tuple(_PROFILES)
+
+
+def profile_class(kind: Any, field_name: str = "wall.profile.kind") -> type["WallProfile"]:
+    """The class of a kind; an unknown kind is a ConfigError naming the registered ones."""
+    return _PROFILES[choice(field_name, kind, list(_PROFILES))]
 
 
 @dataclass(frozen=True)
 class WallProfile:
-    """A surface profile; ``offset(s)`` is delta(s) in m, ``slope(s)`` its derivative."""
+    """A surface profile; ``offset(s)`` is delta(s) in m, ``slope(s)`` its derivative.
 
-    kind: str = "flat"
-    params: dict = field(default_factory=dict)
+    Subclasses are frozen dataclasses whose fields are the kind's parameters (SI,
+    with their defaults); ``LIMITS`` maps a parameter to the bounds
+    :func:`fti_env.validation.as_float` checks (``low``, ``high``, ``low_inclusive``).
+    """
 
+    kind: ClassVar[str] = ""
+    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {}
+
+    # ------------------------------------------------------------------ config
     @classmethod
-    def from_config(cls, cfg: dict | None, field_name: str = "wall.profile") -> "WallProfile":
+    def from_config(cls, cfg: Any, field_name: str = "wall.profile") -> "WallProfile":
         """Build from ``{kind: ..., <params>}``; unspecified params take the documented defaults."""
         if cfg is None:
             cfg = {"kind": "flat"}
-        if not isinstance(cfg, dict) or "kind" not in cfg:
-            raise ConfigError(f"{field_name}: expected a mapping with 'kind' (one of {list(PROFILE_KINDS)})")
-        kind = choice(f"{field_name}.kind", cfg["kind"], PROFILE_KINDS)
-        raw = check_keys(field_name, cfg, ["kind", *_PARAMS[kind]])
+        if not isinstance(cfg, Mapping) or "kind" not in cfg:
+            raise ConfigError(f"{field_name}: expected a mapping with 'kind' (one of {list(profile_kinds())})")
+        kind_cls = profile_class(cfg["kind"], f"{field_name}.kind")
+        raw = check_keys(field_name, cfg, ["kind", *kind_cls.param_names()])
         raw.pop("kind")
-        params = dict(_PARAMS[kind])
-        for key, value in raw.items():
-            name = f"{field_name}.{key}"
-            if key in ("half_width_m", "wavelength_m"):
-                params[key] = positive(name, value)
-            elif key in ("depth_m", "height_m", "amplitude_m"):
-                params[key] = non_negative(name, value)
-            else:
-                params[key] = as_float(name, value)
-        if kind == "tilt" and abs(params["slope"]) > 0.5:
-            raise ConfigError(f"{field_name}.slope: must be within [-0.5, 0.5], got {params['slope']}")
-        return cls(kind=kind, params=params)
+        attrs = kind_cls._attrs()
+        params = {attrs[key]: as_float(f"{field_name}.{key}", value, **kind_cls.LIMITS.get(attrs[key], {}))
+                  for key, value in raw.items()}
+        profile = kind_cls(**params)
+        profile.check(field_name)
+        return profile
 
-    def offset(self, s: float) -> float:
-        """delta(s) in m: the surface's displacement along +x at distance s along the wall."""
-        p = self.params
-        k = self.kind
-        if k == "flat":
-            return 0.0
-        if k in ("indent", "burr"):
-            tri = max(0.0, 1.0 - abs(s - p["center_m"]) / p["half_width_m"])
-            return p["depth_m"] * tri if k == "indent" else -p["height_m"] * tri
-        if k == "tilt":
-            return p["slope"] * s
-        if k == "sinusoid":
-            return p["amplitude_m"] * math.sin(2.0 * math.pi * s / p["wavelength_m"] + p["phase_rad"])
-        return -p["height_m"] if s >= p["position_m"] else 0.0  # step
+    @classmethod
+    def _attrs(cls) -> dict[str, str]:
+        """Config key -> dataclass field (they differ where the field's metadata names a ``key``)."""
+        return {f.metadata.get("key", f.name): f.name for f in dataclasses.fields(cls)}
 
-    def slope(self, s: float) -> float:
-        """d delta / ds (dimensionless); one-sided (right) at kinks, 0 across the step."""
-        p = self.params
-        k = self.kind
-        if k in ("flat", "step"):
-            return 0.0
-        if k in ("indent", "burr"):
-            d = s - p["center_m"]
-            if abs(d) >= p["half_width_m"]:
-                return 0.0
-            amp = p["depth_m"] if k == "indent" else -p["height_m"]
-            return -amp / p["half_width_m"] * (1.0 if d >= 0 else -1.0)
-        if k == "tilt":
-            return p["slope"]
-        w = p["wavelength_m"]
-        return p["amplitude_m"] * 2.0 * math.pi / w * math.cos(2.0 * math.pi * s / w + p["phase_rad"])
+    @classmethod
+    def param_names(cls) -> tuple[str, ...]:
+        """The kind's parameters as the config names them, in declaration order."""
+        return tuple(cls._attrs())
+
+    def check(self, field_name: str) -> None:
+        """Checks across parameters (none by default); raise ConfigError naming the field."""
+
+    @property
+    def params(self) -> dict[str, float]:
+        return {key: getattr(self, attr) for key, attr in self._attrs().items()}
 
     def to_config(self) -> dict:
         return {"kind": self.kind, **self.params}
+
+    # ------------------------------------------------------------------ random draw
+    @classmethod
+    def parse_ranges(cls, cfg: Any, field_name: str) -> dict[str, tuple[float, float] | float]:
+        """Draw ranges from a family file: ``{param: [low, high]}`` (uniform) or ``{param: value}`` (fixed).
+
+        A parameter left out keeps the kind's default.
+        """
+        cfg = check_keys(field_name, {} if cfg is None else cfg, cls.param_names())
+        out: dict[str, tuple[float, float] | float] = {}
+        for key, value in cfg.items():
+            name = f"{field_name}.{key}"
+            if isinstance(value, (list, tuple)):
+                lo, hi = float_list(name, value, length=2)
+                if hi < lo:
+                    raise ConfigError(f"{name}: expected [low, high] with low <= high, got {[lo, hi]}")
+                out[key] = (lo, hi)
+            else:
+                out[key] = as_float(name, value)
+        return out
+
+    @classmethod
+    def draw(cls, ranges: Mapping[str, tuple[float, float] | float], rng: np.random.Generator) -> dict:
+        """A profile config drawn from ``ranges`` (as :meth:`parse_ranges` returns): each ranged
+        parameter uniform in its range, in the order of the class's fields."""
+        cfg: dict[str, Any] = {"kind": cls.kind}
+        for name in cls.param_names():
+            if name in ranges:
+                r = ranges[name]
+                cfg[name] = rng.uniform(*r) if isinstance(r, tuple) else r
+        return cfg
+
+    # ------------------------------------------------------------------ geometry
+    def offset(self, s: float) -> float:
+        """delta(s) in m: the surface's displacement along +x at distance s along the wall."""
+        raise NotImplementedError
+
+    def slope(self, s: float) -> float:
+        """d delta / ds (dimensionless); one-sided (right) at kinks."""
+        raise NotImplementedError
+
+    def kinks(self) -> tuple[float, ...]:
+        """Distances s (m) where delta(s) or its slope is not smooth, in increasing order."""
+        return ()
+
+
+@register_profile
+@dataclass(frozen=True)
+class Flat(WallProfile):
+    kind: ClassVar[str] = "flat"
+
+    def offset(self, s: float) -> float:
+        return 0.0
+
+    def slope(self, s: float) -> float:
+        return 0.0
+
+
+class _Triangle(WallProfile):
+    """A triangular bump of signed amplitude ``_amplitude_m`` over center_m +- half_width_m
+    (the subclasses declare the fields, so each keeps its own order)."""
+
+    center_m: float
+    half_width_m: float
+    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {
+        "half_width_m": {"low": 0.0, "low_inclusive": False},
+        "depth_m": {"low": 0.0}, "height_m": {"low": 0.0},
+    }
+
+    @property
+    def _amplitude_m(self) -> float:
+        raise NotImplementedError
+
+    def offset(self, s: float) -> float:
+        return self._amplitude_m * max(0.0, 1.0 - abs(s - self.center_m) / self.half_width_m)
+
+    def slope(self, s: float) -> float:
+        d = s - self.center_m
+        if abs(d) >= self.half_width_m:
+            return 0.0
+        return -self._amplitude_m / self.half_width_m * (1.0 if d >= 0 else -1.0)
+
+    def kinks(self) -> tuple[float, ...]:
+        return (self.center_m - self.half_width_m, self.center_m, self.center_m + self.half_width_m)
+
+
+@register_profile
+@dataclass(frozen=True)
+class Indent(_Triangle):
+    kind: ClassVar[str] = "indent"
+    depth_m: float = 0.010
+    center_m: float = 0.2
+    half_width_m: float = 0.1
+
+    @property
+    def _amplitude_m(self) -> float:
+        return self.depth_m
+
+
+@register_profile
+@dataclass(frozen=True)
+class Burr(_Triangle):
+    kind: ClassVar[str] = "burr"
+    height_m: float = 0.005
+    center_m: float = 0.2
+    half_width_m: float = 0.1
+
+    @property
+    def _amplitude_m(self) -> float:
+        return -self.height_m
+
+
+@register_profile
+@dataclass(frozen=True)
+class Tilt(WallProfile):
+    """A plane at a constant slope; its parameter is ``slope`` in the config (field ``gradient``,
+    since ``slope(s)`` is the method every profile has)."""
+
+    kind: ClassVar[str] = "tilt"
+    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {"gradient": {"low": -0.5, "high": 0.5}}
+    gradient: float = dataclasses.field(default=0.05, metadata={"key": "slope"})
+
+    def offset(self, s: float) -> float:
+        return self.gradient * s
+
+    def slope(self, s: float) -> float:
+        return self.gradient
+
+
+@register_profile
+@dataclass(frozen=True)
+class Sinusoid(WallProfile):
+    kind: ClassVar[str] = "sinusoid"
+    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {
+        "amplitude_m": {"low": 0.0}, "wavelength_m": {"low": 0.0, "low_inclusive": False}}
+    amplitude_m: float = 0.002
+    wavelength_m: float = 0.1
+    phase_rad: float = 0.0
+
+    def offset(self, s: float) -> float:
+        return self.amplitude_m * math.sin(2.0 * math.pi * s / self.wavelength_m + self.phase_rad)
+
+    def slope(self, s: float) -> float:
+        w = self.wavelength_m
+        return self.amplitude_m * 2.0 * math.pi / w * math.cos(2.0 * math.pi * s / w + self.phase_rad)
+
+
+@register_profile
+@dataclass(frozen=True)
+class Step(WallProfile):
+    """A step of ``height_m`` toward the tool at ``position_m``; its slope is 0 on both sides."""
+
+    kind: ClassVar[str] = "step"
+    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {"height_m": {"low": 0.0}}
+    height_m: float = 0.003
+    position_m: float = 0.2
+
+    def offset(self, s: float) -> float:
+        return -self.height_m if s >= self.position_m else 0.0
+
+    def slope(self, s: float) -> float:
+        return 0.0
+
+    def kinks(self) -> tuple[float, ...]:
+        return (self.position_m,)

@@ -1,0 +1,144 @@
+"""The wall as one object: profile kinds from a registry, their draws from the family YAML,
+one contact model built at a time."""
+
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import yaml
+
+from conftest import scenario_dict
+from fti_env import observation
+from fti_env.config_files import config_path, read_yaml
+from fti_env.contact import CONTACT_MODELS, MujocoWallContact, SpringWallContact
+from fti_env.scenario import Scenario
+from fti_env.scenario_catalog import load_scenario
+from fti_env.validation import ConfigError
+from fti_env.wall_profile import WallProfile, profile_class, profile_kinds
+
+KINDS = profile_kinds()
+
+
+def test_registry_holds_the_documented_kinds():
+    assert set(KINDS) == {"flat", "indent", "burr", "tilt", "sinusoid", "step"}
+    for kind in KINDS:
+        assert profile_class(kind).kind == kind
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_defaults_round_trip_and_slope_is_the_derivative_away_from_kinks(kind):
+    prof = WallProfile.from_config({"kind": kind})
+    assert WallProfile.from_config(prof.to_config()) == prof
+    assert set(prof.to_config()) == {"kind", *profile_class(kind).param_names()}
+    kinks = np.array(prof.kinks())
+    assert np.all(np.diff(kinks) > 0)
+    h = 1e-6
+    for s in np.linspace(-0.05, 0.45, 501):
+        if kinks.size and np.min(np.abs(kinks - s)) < 10 * h:
+            continue
+        numeric = (prof.offset(s + h) - prof.offset(s - h)) / (2 * h)  # central difference, error O(h^2)
+        assert prof.slope(s) == pytest.approx(numeric, abs=1e-6), s
+    for k in kinks:  # at a kink the one-sided slopes (or the offsets) differ
+        left = (prof.offset(k - h) - prof.offset(k - 2 * h)) / h
+        right = (prof.offset(k + 2 * h) - prof.offset(k + h)) / h
+        assert abs(left - right) > 1e-3 or abs(prof.offset(k + h) - prof.offset(k - h)) > 1e-6
+
+
+@pytest.mark.parametrize("make", [
+    lambda: WallProfile.from_config({"kind": "bump"}),
+    lambda: Scenario.from_config(scenario_dict("paper/fig6", wall={
+        "x_e_m": 0.4, "profile": {"kind": "bump"}, "stiffness": {"kind": "constant", "k_e_n_per_m": 1e4}})),
+])
+def test_unknown_kind_is_a_config_error_naming_the_kinds(make):
+    with pytest.raises(ConfigError, match=r"wall\.profile\.kind: 'bump' is not one of \['flat', 'indent'"):
+        make()
+
+
+def _family(tmp_path, profiles):
+    cfg = read_yaml(config_path("scenarios") / "random" / "train.yaml")
+    cfg["family"]["profiles"] = profiles
+    path = tmp_path / "fam.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return str(path)
+
+
+@pytest.mark.parametrize("profiles, match", [
+    ({"bump": {}}, r"family\.profiles: 'bump' is not one of"),
+    (["flat", "step"], r"family\.profiles: expected a non-empty mapping"),
+    ({"indent": {"depth": [0.001, 0.002]}}, r"family\.profiles\.indent: unknown key\(s\) \['depth'\]"),
+    ({"indent": {"depth_m": [0.002, 0.001]}}, r"family\.profiles\.indent\.depth_m: expected \[low, high\]"),
+])
+def test_bad_family_profiles(tmp_path, profiles, match):
+    with pytest.raises(ConfigError, match=match):
+        load_scenario(_family(tmp_path, profiles))
+
+
+def test_family_draws_follow_the_yaml_ranges(tmp_path):
+    """Draws stay inside the ranges written in the file; a fixed value is kept; a missing one is the default."""
+    path = _family(tmp_path, {"indent": {"depth_m": [0.003, 0.004], "center_m": 0.15},
+                              "tilt": {"slope": [-0.01, 0.02]}})
+    fam = load_scenario(path)
+    rng = np.random.default_rng(5)
+    seen = set()
+    for _ in range(60):
+        p = fam.sample(rng).wall.profile
+        seen.add(p.kind)
+        if p.kind == "indent":
+            assert 0.003 <= p.depth_m <= 0.004 and p.center_m == 0.15
+            assert p.half_width_m == WallProfile.from_config({"kind": "indent"}).half_width_m
+        else:
+            assert -0.01 <= p.slope(0.0) <= 0.02
+    assert seen == {"indent", "tilt"}
+
+
+def test_shipped_families_draw_every_kind_they_list():
+    for name in ("random/train", "random/test"):
+        fam = load_scenario(name)
+        ranges = read_yaml(config_path("scenarios") / f"{name}.yaml")["family"]["profiles"]
+        rng = np.random.default_rng(0)
+        drawn = [fam.sample(rng).wall.profile for _ in range(120)]
+        assert {p.kind for p in drawn} == set(ranges)
+        for p in drawn:
+            for key, value in p.to_config().items():
+                if key != "kind" and isinstance(ranges[p.kind].get(key), list):
+                    lo, hi = ranges[p.kind][key]
+                    assert lo <= value <= hi
+
+
+def test_only_the_scenarios_contact_model_is_built():
+    spring = scenario_dict("paper/fig6")
+    native = scenario_dict("paper/fig6", wall={**spring["wall"], "contact": "mujoco"})
+    assert set(CONTACT_MODELS) == {"spring", "mujoco"}
+    env = gym.make("FTI/ForceTracking-v0", scenario=spring).unwrapped
+    env.reset(seed=0)
+    assert isinstance(env.wall.contact, SpringWallContact)
+    flag = int(__import__("mujoco").mjtDisableBit.mjDSBL_CONTACT)
+    assert env.model.opt.disableflags & flag  # native contact stays off
+    env.reset(seed=0, options={"scenario": native})
+    assert isinstance(env.wall.contact, MujocoWallContact)
+    assert not env.model.opt.disableflags & flag
+    assert np.all(env.model.actuator_biasprm[env.model.actuator("wall_spring").id, :3] == 0.0)  # spring off
+    for _ in range(200):
+        *_, info = env.step(np.array([(0.41 - spring["x_d_m"]) / -0.2], np.float32))
+    assert info["f_true_n"] > 0.0
+    env.reset(seed=0, options={"scenario": spring})
+    assert isinstance(env.wall.contact, SpringWallContact) and env.model.opt.disableflags & flag
+
+
+def test_observation_is_written_by_name_through_one_layout():
+    out = np.zeros(observation.SIZE, np.float32)
+    values = {name: float(i) for i, name in enumerate(observation.FIELDS)}
+    observation.write(out, values)
+    assert observation.as_dict(out) == values
+    with pytest.raises(KeyError, match="observation fields"):
+        observation.write(out, {k: v for k, v in values.items() if k != "phase"})
+    with pytest.raises(KeyError, match="observation fields"):
+        observation.write(out, {**values, "f": 0.0})
+
+
+def test_tilt_keeps_its_config_name():
+    p = WallProfile.from_config({"kind": "tilt", "slope": -0.02})
+    assert p.to_config() == {"kind": "tilt", "slope": -0.02}
+    assert p.offset(0.1) == pytest.approx(-0.002) and p.slope(0.3) == -0.02
+    assert math.isclose(p.params["slope"], -0.02)
