@@ -27,7 +27,7 @@ COLUMNS = ("force_rmse", "tracking_error", "peak_force", "overshoot", "settling_
            "safety_events")
 HEADERS = ("force RMSE [N]", "tracking err [N]", "peak [N]", "overshoot [N]", "settling [s]", "contact loss",
            "safety events")
-KIND_LABELS = {"controller": "", "policy": "policy file", "pretrained": "shipped pretrained (selected on dev)",
+KIND_LABELS = {"controller": "", "policy": "policy file", "pretrained": "shipped pretrained, selected on dev",
                "method": "all training runs"}
 SUITE_ORDER = ("paper", "dev", "test")
 _REQUIRED = ("format", "controller", "kind", "runs", "suite", "suite_version", "suite_hash", "score_version",
