@@ -3,7 +3,10 @@
 Importing it registers the ids built over a law:
 
 - ``FTI/GainTuning-v0`` (:mod:`agents.gain_tuning_v0`): the action sets the Lee & Buss gains, the law
-  runs inside ``step``.
+  runs inside ``step`` (frozen);
+- ``FTI/GainTuning-v1`` (:mod:`agents.gain_tuning_v1`): v0 plus an online k_e estimate and the loop
+  speed against its sampled limit, as features and as an action axis;
+- ``FTI/Residual-v0`` (:mod:`agents.residual_v0`): a bounded correction to a classical law's x_dc.
 """
 
 from gymnasium.envs.registration import register
@@ -11,3 +14,5 @@ from gymnasium.envs.registration import register
 import fti_env  # noqa: F401  (registers FTI/ForceTracking-v0, which GainTuning runs inside)
 
 register(id="FTI/GainTuning-v0", entry_point="agents.gain_tuning_v0:GainTuningEnv")
+register(id="FTI/GainTuning-v1", entry_point="agents.gain_tuning_v1:GainTuningV1Env")
+register(id="FTI/Residual-v0", entry_point="agents.residual_v0:ResidualEnv")

@@ -77,12 +77,14 @@ def gains_to_action(gains: LeeBussGains) -> np.ndarray:
 class GainScheduleFeatures:
     """Accumulates one decision window of env observations and builds the feature vector."""
 
-    def __init__(self):
+    def __init__(self, n_actions: int = N_ACTIONS):
+        self.n_actions = int(n_actions)
+        self.size = 14 + self.n_actions
         self.reset(None)
 
     def reset(self, obs) -> None:
         self._history: deque[float] = deque([0.0] * HISTORY, maxlen=HISTORY)
-        self._prev_action = np.zeros(N_ACTIONS, dtype=np.float32)
+        self._prev_action = np.zeros(self.n_actions, dtype=np.float32)
         self._f: list[float] = []
         self._e: list[float] = []
         self._last = obs
@@ -99,7 +101,7 @@ class GainScheduleFeatures:
         obs = self._last
         f_d = max(float(obs[IDX["f_d_n"]]), 1e-6)
         f, e = np.asarray(self._f), np.asarray(self._e)
-        o = np.empty(N_FEATURES, dtype=np.float32)
+        o = np.empty(self.size, dtype=np.float32)
         o[0] = obs[IDX["f_n"]] / f_d
         o[1] = obs[IDX["e_f_n"]] / f_d
         o[2] = obs[IDX["de_f_dt_n_per_s"]] / (100.0 * f_d)

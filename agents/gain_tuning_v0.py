@@ -57,10 +57,10 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from agents.gain_schedule import N_ACTIONS, N_FEATURES, GainScheduler
+from fti_env.safety import SAFETY_FACTOR
 from fti_env.validation import as_int
 
 TERMINAL_PENALTY = 50.0
-SAFETY_FACTOR = 1.5
 
 
 class GainTuningEnv(gym.Env, EzPickle):

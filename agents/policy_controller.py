@@ -41,7 +41,19 @@ def _gain_v0(env_kwargs: dict):
     return GainScheduler(int(env_kwargs.get("control_steps_per_decision", 10)))
 
 
-SCHEDULES = {"FTI/GainTuning-v0": _gain_v0}
+def _gain_v1(env_kwargs: dict):
+    from agents.gain_tuning_v1 import schedule_from_kwargs
+
+    return schedule_from_kwargs(env_kwargs)
+
+
+def _residual(env_kwargs: dict):
+    from agents.residual_v0 import schedule_from_kwargs
+
+    return schedule_from_kwargs(env_kwargs)
+
+
+SCHEDULES = {"FTI/GainTuning-v0": _gain_v0, "FTI/GainTuning-v1": _gain_v1, "FTI/Residual-v0": _residual}
 
 
 class PolicyController:

@@ -1,0 +1,118 @@
+"""The env of the agents' v1 methods: a *schedule* (what a policy's action means, and
+the classical law it acts through) run inside ``FTI/ForceTracking-v0`` once per decision.
+
+The same schedule object is what :class:`agents.policy_controller.PolicyController`
+runs at evaluation, so a policy acts on exactly what it was trained on by construction.
+``FTI/GainTuning-v1`` (:mod:`agents.gain_tuning_v1`) and ``FTI/Residual-v0``
+(:mod:`agents.residual_v0`) are this env with their schedule.
+
+Rewards, per decision, each term a mean over the window's control steps, true force f
+(as ``FTI/GainTuning-v0``): ``reward_tracking = -mean(min(|f_d - f| / f_d, 2))``,
+``reward_safety = -mean(f > SAFETY_FACTOR f_d)``, ``reward_contact = -mean(f == 0
+after first contact)``, so every decision earns at least ``-WORST_DECISION_REWARD`` = -4.
+On termination ``reward_terminal = -WORST_DECISION_REWARD x (decisions left)``: at least
+the worst the rest of the episode could have earned, so ending early never pays (v0's
+fixed -50 is less than 13 decisions' worth).
+
+Episode end as the wrapped env. ``randomize`` (:mod:`agents.domain_randomization`)
+draws the plant and sensor afresh at every reset. The decision rate is
+``control_hz / control_steps_per_decision`` of the scenario played.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import EzPickle
+
+from agents.domain_randomization import DomainRandomization, PlantRandomizer
+from fti_env.safety import SAFETY_FACTOR
+from fti_env.scenario import Scenario
+from fti_env.scenario_family import ScenarioFamily
+from fti_env.validation import as_int
+
+WORST_DECISION_REWARD = 4.0  # tracking (2) + safety (1) + contact (1)
+
+
+class DecisionEnv(gym.Env, EzPickle):
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+
+    def __init__(self, schedule, scenario: Any = "random/train", randomize: dict | None = None,
+                 render_mode: str | None = None, ezpickle_args: tuple = ()):
+        EzPickle.__init__(self, *ezpickle_args)
+        self.schedule = schedule
+        self.n_inner = schedule.n
+        self.randomize = DomainRandomization.from_config(randomize)
+        self.inner = gym.make("FTI/ForceTracking-v0", scenario=scenario, render_mode=render_mode).unwrapped
+        self._plant = PlantRandomizer(self.inner) if self.randomize else None
+        self.render_mode = render_mode
+        self.action_space = spaces.Box(-1.0, 1.0, shape=schedule.action_shape, dtype=np.float32)
+        self.observation_space = spaces.Box(-np.inf, np.inf, shape=schedule.observation_shape, dtype=np.float32)
+
+    @property
+    def scenario(self):
+        return self.inner.scenario
+
+    @property
+    def decision_hz(self) -> float:
+        return self.scenario.control_hz / self.n_inner
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        inner_seed = int(self.np_random.integers(2**31 - 1))
+        if self.randomize is not None:
+            draw = self.randomize.draw(self.np_random)
+            self._plant.apply(draw)
+            spec = (options or {}).get("scenario", self.inner.source)
+            src = spec if isinstance(spec, (Scenario, ScenarioFamily)) else None
+            if src is None:
+                from fti_env.scenario_catalog import load_scenario
+
+                src = load_scenario(spec)
+            sc = src.sample(self.np_random) if isinstance(src, ScenarioFamily) else src
+            options = {**(options or {}), "scenario": self.randomize.scenario_config(sc.to_config(), draw)}
+        obs, info = self.inner.reset(seed=inner_seed, options=options)
+        self._obs = obs
+        self._had_contact = False
+        self._left = math.ceil(self.scenario.n_control_steps / self.n_inner)
+        self.metadata = {**self.metadata, "render_fps": self.decision_hz}
+        return self.schedule.reset(obs, self.inner.dt, self.inner.x_dc_scale_m), info
+
+    def step(self, action):
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        if a.shape != self.action_space.shape or not np.all(np.isfinite(a)):
+            raise ValueError(f"action: expected {self.action_space.shape[0]} finite numbers, got {action!r}")
+        self.schedule.decide(a)
+        track = safety = contact = 0.0
+        obs, n = self._obs, 0
+        terminated = truncated = False
+        info: dict = {}
+        for _ in range(self.n_inner):
+            obs, _, terminated, truncated, info = self.inner.step(self.schedule.act(obs))
+            self.schedule.observe(obs)
+            n += 1
+            f, f_d = info["f_true_n"], info["f_d_n"]
+            track -= min(abs(f_d - f) / f_d, 2.0)
+            safety -= float(f > SAFETY_FACTOR * f_d)
+            if f > 0:
+                self._had_contact = True
+            elif self._had_contact:
+                contact -= 1.0
+            if terminated or truncated:
+                break
+        self._obs = obs
+        self._left -= 1
+        terms = {"reward_tracking": track / n, "reward_safety": safety / n, "reward_contact": contact / n,
+                 "reward_terminal": -WORST_DECISION_REWARD * max(self._left, 0) if terminated else 0.0}
+        info = {**info, **terms, **self.schedule.trace()}
+        return self.schedule.features(), sum(terms.values()), terminated, truncated, info
+
+    def render(self):
+        return self.inner.render()
+
+    def close(self):
+        self.inner.close()

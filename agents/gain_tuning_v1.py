@@ -1,0 +1,178 @@
+"""``FTI/GainTuning-v1``: gain scheduling of the Lee & Buss law with what v0 lacks.
+
+The sampled-loop analysis (``docs/sampled_stability.md``) says the loop's speed is set by
+(1 + k0 k_f) k_e / b alone and the loop is stable while it stays below about 2/T, i.e.
+while ``rho = (1 + k0 k_f) k_e T / (2 b) < 1`` (T: control period). The tuned preset runs
+at rho = 0.054 on a 1e4 N/m wall and 0.0054 on a 1e3 N/m one: there is 20-200x of speed
+left, which v0's per-gain log axes reach only by a coordinated move of k_f and b.
+v1 therefore (a) estimates k_e online, (b) shows the policy the loop speed against its
+limit, and (c) lets the action set that speed directly:
+
+## Action Space
+
+``Box(-1, 1, (3,))``, each axis piecewise linear in log10 with the centre at a = 0:
+
+| idx | quantity | a = -1 | a = 0 | a = +1 |
+|-----|----------|--------|-------|--------|
+| 0 | 1 + k0 k_f (steady error f_d / (1 + k0 k_f)) | 1e1 | 5069 (tuned) | 1e6 |
+| 1 | rho, the loop speed over its sampled limit (with the k_e estimate) | 1e-3 | 0.054 (tuned at 1e4 N/m) | 1 |
+| 2 | k_v (s) | 1e-8 | 1.16e-3 (tuned) | 1e-2 |
+
+then k_f = ((1 + k0 k_f) - 1) / k0 and ``b = (1 + k0 k_f) k_e_hat T / (2 rho)``. With k0 =
+1e3 N/m and k_e_hat at its prior 1e4 N/m the centre is the tuned preset.
+
+## Observation Space
+
+``Box(-inf, inf, (20,))``: v0's 14 window features (:mod:`agents.gain_schedule`), the
+previous action (3), then log10(k_e_hat / 1e4), the estimate's confidence
+log10(1 + var(x)/VAR_PRIOR_M2) and log10 rho of the gains in force.
+
+## Online k_e estimate
+
+:class:`StiffnessEstimate`: exponentially forgotten least squares of f on x over the
+control steps in contact (f > 0), pulled towards the prior 1e4 N/m by VAR_PRIOR_M2 of
+pseudo-variance, clipped to [1e2, 1e6] N/m.
+
+Rewards, episode end, ``randomize``: :mod:`agents.decision_env`.
+``gymnasium.make("FTI/GainTuning-v1", scenario="random/train", control_steps_per_decision=10, randomize=None)``
+
+## Version History
+
+- v1: k_e estimate and loop-speed features; the action sets the loop speed against its limit.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from agents.decision_env import DecisionEnv
+from agents.gain_schedule import GainScheduleFeatures
+from baselines.lee_buss import LeeBuss, LeeBussGains
+from fti_env.observation import IDX
+from fti_env.validation import as_int
+
+K0_N_PER_M = 1.0e3
+K_E_PRIOR_N_PER_M = 1.0e4
+K_E_RANGE_N_PER_M = (1.0e2, 1.0e6)
+VAR_PRIOR_M2 = 1.0e-8  # (0.1 mm)^2 of pseudo-variance at the prior
+FORGETTING = 0.995  # per control step: a memory of about 200 steps
+# (a = -1, a = 0, a = +1) in log10
+AXES = {"loop_gain": (1.0, math.log10(5069.0), 6.0), "rho": (-3.0, math.log10(0.054), 0.0),
+        "k_v_s": (-8.0, math.log10(1.16e-3), -2.0)}
+N_ACTIONS = len(AXES)
+N_FEATURES = 14 + N_ACTIONS + 3
+
+
+def _axis(u: float, ends: tuple[float, float, float]) -> float:
+    low, centre, high = ends
+    return 10.0 ** (centre + u * ((high - centre) if u >= 0 else (centre - low)))
+
+
+class StiffnessEstimate:
+    """Online k_e (N/m): forgotten least squares of f on x in contact, regularised to the prior."""
+
+    def __init__(self):
+        self.reset()
+
+    def reset(self) -> None:
+        self.w = self.sx = self.sf = self.sxx = self.sxf = 0.0
+
+    def add(self, x_m: float, f_n: float) -> None:
+        lam = FORGETTING
+        self.w, self.sx, self.sf = lam * self.w, lam * self.sx, lam * self.sf
+        self.sxx, self.sxf = lam * self.sxx, lam * self.sxf
+        if f_n > 0:
+            self.w += 1.0
+            self.sx += x_m
+            self.sf += f_n
+            self.sxx += x_m * x_m
+            self.sxf += x_m * f_n
+
+    @property
+    def var_x_m2(self) -> float:
+        if self.w < 2:
+            return 0.0
+        mx = self.sx / self.w
+        return max(self.sxx / self.w - mx * mx, 0.0)
+
+    @property
+    def k_e_n_per_m(self) -> float:
+        if self.w < 2:
+            return K_E_PRIOR_N_PER_M
+        mx, mf = self.sx / self.w, self.sf / self.w
+        cov = self.sxf / self.w - mx * mf
+        k = (cov + VAR_PRIOR_M2 * K_E_PRIOR_N_PER_M) / (self.var_x_m2 + VAR_PRIOR_M2)
+        return float(min(max(k, K_E_RANGE_N_PER_M[0]), K_E_RANGE_N_PER_M[1]))
+
+
+class GainSchedulerV1:
+    """The v1 schedule (the loop of :class:`agents.gain_schedule.GainScheduler` with v1's action and features)."""
+
+    observation_shape = (N_FEATURES,)
+    action_shape = (N_ACTIONS,)
+
+    def __init__(self, control_steps_per_decision: int):
+        self.n = as_int("control_steps_per_decision", control_steps_per_decision, low=1)
+        self.window = GainScheduleFeatures(N_ACTIONS)
+        self.k_e = StiffnessEstimate()
+        self.law = LeeBuss(self.gains_for(np.zeros(N_ACTIONS)))
+        self._action = None
+
+    def gains_for(self, action, dt_s: float = 0.002) -> LeeBussGains:
+        a = np.clip(np.asarray(action, dtype=np.float64).reshape(-1), -1.0, 1.0)
+        loop = _axis(a[0], AXES["loop_gain"])
+        rho = _axis(a[1], AXES["rho"])
+        b = loop * self.k_e.k_e_n_per_m * dt_s / (2.0 * rho)
+        return LeeBussGains(m_kg=1.0, k0_n_per_m=K0_N_PER_M, k_f=(loop - 1.0) / K0_N_PER_M,
+                            k_v_s=_axis(a[2], AXES["k_v_s"]), b_n_s_per_m=b)
+
+    def rho(self) -> float:
+        g = self.law.gains
+        return (1.0 + g.k0_n_per_m * g.k_f) * self.k_e.k_e_n_per_m * self._dt / (2.0 * g.b_n_s_per_m)
+
+    def reset(self, obs: np.ndarray, dt_s: float, x_dc_scale_m: float) -> np.ndarray:
+        self._dt = float(dt_s)
+        self.k_e.reset()
+        self.law = LeeBuss(self.gains_for(np.zeros(N_ACTIONS), self._dt))
+        self.law.reset(dt_s, x_dc_scale_m)
+        self._action = None
+        self.window.reset(obs)
+        self.observe(obs)
+        return self.features()
+
+    def decide(self, action) -> None:
+        self._action = action
+        self.law.set_gains(self.gains_for(action, self._dt))
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        return self.law.act(obs)
+
+    def observe(self, obs: np.ndarray) -> None:
+        self.window.add(obs)
+        self.k_e.add(float(obs[IDX["x_m"]]), float(obs[IDX["f_n"]]))
+
+    def features(self) -> np.ndarray:
+        o = np.empty(N_FEATURES, dtype=np.float32)
+        o[:14 + N_ACTIONS] = self.window.features(self._action)
+        o[-3] = math.log10(self.k_e.k_e_n_per_m / K_E_PRIOR_N_PER_M)
+        o[-2] = math.log10(1.0 + self.k_e.var_x_m2 / VAR_PRIOR_M2)
+        o[-1] = math.log10(max(self.rho(), 1e-12))
+        return o
+
+    def trace(self) -> dict[str, float]:
+        g = self.law.gains
+        return {**self.law.trace(), "k_f": g.k_f, "k_v_s": g.k_v_s, "b_n_s_per_m": g.b_n_s_per_m,
+                "k_e_hat_n_per_m": self.k_e.k_e_n_per_m, "rho": self.rho()}
+
+
+def schedule_from_kwargs(env_kwargs: dict) -> GainSchedulerV1:
+    return GainSchedulerV1(env_kwargs.get("control_steps_per_decision", 10))
+
+
+class GainTuningV1Env(DecisionEnv):
+    def __init__(self, scenario="random/train", control_steps_per_decision: int = 10, randomize: dict | None = None,
+                 render_mode: str | None = None):
+        super().__init__(GainSchedulerV1(control_steps_per_decision), scenario, randomize, render_mode,
+                         ezpickle_args=(scenario, control_steps_per_decision, randomize, render_mode))

@@ -1,0 +1,25 @@
+# RL-Zoo format: the top-level key is the env id and holds only what `python -m rl_zoo3.train` reads
+# (policy_kwargs and normalize are mappings, never evaluated strings); fti's own settings sit under `fti`.
+# v1: the action sets 1 + k0 k_f, the loop speed over its sampled limit and k_v (agents/gain_tuning_v1.py); centre = tuned
+# The budget used in docs/agents.md: 15000 decisions per seed (about 2 minutes on one shared core).
+FTI/GainTuning-v1:
+  n_timesteps: 15000
+  policy: MlpPolicy
+  n_envs: 2
+  normalize: {norm_obs: true, norm_reward: true, gamma: 0.98}
+  env_kwargs: {scenario: random/train, control_steps_per_decision: 10}
+  # start near a = 0 (the classical law or the tuned preset), std 0.37 per axis
+  policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
+  n_steps: 512
+  batch_size: 256
+  n_epochs: 5
+  gamma: 0.98
+  gae_lambda: 0.95
+  learning_rate: 3.0e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+# fti train only (rl_zoo3 reads the env id's key alone)
+fti:
+  eval_freq: 5000
+  n_eval_episodes: 4
+  checkpoint_freq: 15000

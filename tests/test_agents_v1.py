@@ -1,0 +1,155 @@
+"""The v1 learned-controller envs: GainTuning-v1 (k_e estimate, loop speed), Residual-v0, domain randomisation."""
+
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from agents.domain_randomization import DomainRandomization
+from agents.gain_tuning_v1 import K_E_PRIOR_N_PER_M, GainSchedulerV1, StiffnessEstimate
+from agents.policy_controller import SCHEDULES, PolicyController
+from fti_env.validation import ConfigError
+
+
+def test_stiffness_estimate_recovers_a_known_wall():
+    est = StiffnessEstimate()
+    assert est.k_e_n_per_m == K_E_PRIOR_N_PER_M  # no contact yet: the prior
+    rng = np.random.default_rng(0)
+    k_true, x_e = 3.0e4, 0.40
+    for x in 0.40 + 0.003 * np.sin(np.linspace(0, 20, 400)) ** 2:  # a 3 mm press, repeated
+        est.add(x, max(k_true * (x - x_e) + rng.normal(0, 0.2), 0.0))
+    assert est.k_e_n_per_m == pytest.approx(k_true, rel=0.05)
+    for _ in range(2000):  # out of contact: the memory fades back to the prior
+        est.add(0.39, 0.0)
+    assert est.k_e_n_per_m == pytest.approx(K_E_PRIOR_N_PER_M, rel=0.05)
+
+
+def test_v1_action_sets_the_loop_speed_against_its_sampled_limit():
+    s = GainSchedulerV1(10)
+    g = s.gains_for(np.zeros(3), dt_s=0.002)
+    # centre: the tuned preset (k_f 5.07, b 9.42e5) at the prior k_e, b = 5069 * 1e4 * 0.002 / (2 * 0.054)
+    assert g.k_f == pytest.approx(5.068, rel=1e-3) and g.b_n_s_per_m == pytest.approx(9.387e5, rel=1e-3)
+    for a1, rho in ((1.0, 1.0), (-1.0, 1e-3), (0.5, math.sqrt(0.054))):
+        g = s.gains_for([0.3, a1, 0.0], dt_s=0.002)
+        loop = 1.0 + g.k0_n_per_m * g.k_f
+        assert loop * K_E_PRIOR_N_PER_M * 0.002 / (2.0 * g.b_n_s_per_m) == pytest.approx(rho, rel=1e-9)
+
+
+def test_residual_at_zero_is_its_base_law_exactly():
+    from baselines.registry import make_controller
+    from fti.rollout import run_episode
+    from fti_env.scenario_catalog import load_scenario
+
+    sc = load_scenario("random/train").sample(np.random.default_rng(2))
+    env = gym.make("FTI/Residual-v0", scenario=sc.to_config(), base="lee_buss:tuned", control_steps_per_decision=3)
+    env.reset(seed=4)
+    forces = []
+    while True:
+        _, _, term, trunc, info = env.step(np.zeros(1, np.float32))
+        forces.append(info["f_true_n"])
+        if term or trunc:
+            break
+    inner_seed = int(np.random.default_rng(4).integers(2**31 - 1))
+    trace = run_episode(gym.make("FTI/ForceTracking-v0", scenario=sc.to_config()), make_controller("lee_buss:tuned"),
+                        seed=inner_seed, scenario=sc)
+    ends = np.minimum(np.arange(1, len(forces) + 1) * 3, len(trace["f_true_n"]) - 1)
+    np.testing.assert_array_equal(trace["f_true_n"][ends], forces)
+
+
+@pytest.mark.parametrize("env_id, kwargs", [
+    ("FTI/GainTuning-v1", {"control_steps_per_decision": 7}),
+    ("FTI/Residual-v0", {"control_steps_per_decision": 4, "base": "seraji_colbaugh:tuned"}),
+])
+def test_v1_envs_and_their_policy_controllers_share_one_schedule(env_id, kwargs):
+    """The same decisions through the env and through the controller on ForceTracking-v0: same features and force."""
+    from fti.rollout import run_episode
+    from fti_env.scenario_catalog import load_scenario
+
+    sc = load_scenario("random/train").sample(np.random.default_rng(5))
+    env = gym.make(env_id, scenario=sc.to_config(), **kwargs)
+    shape = env.action_space.shape
+    actions = np.random.default_rng(3).uniform(-0.3, 0.3, size=(41, *shape)).astype(np.float32)
+    obs, _ = env.reset(seed=11)
+    feats, forces = [obs], []
+    for a in actions[:40]:
+        obs, _, term, trunc, info = env.step(a)
+        feats.append(obs)
+        forces.append(info["f_true_n"])
+        if term or trunc:
+            break
+
+    class Replay:
+        seen = []
+
+        def predict(self, f, deterministic=True):
+            self.seen.append(np.array(f, copy=True))
+            return actions[min(len(self.seen), len(actions)) - 1], None
+
+    replay = Replay()
+    ctrl = PolicyController(replay, None, SCHEDULES[env_id](kwargs), label="replay")
+    inner_seed = int(np.random.default_rng(11).integers(2**31 - 1))
+    trace = run_episode(gym.make("FTI/ForceTracking-v0", scenario=sc.to_config()), ctrl, seed=inner_seed, scenario=sc)
+    n_seen = len(forces) if term else len(forces) + 1
+    np.testing.assert_array_equal(np.array(replay.seen[:n_seen]), np.array(feats[:n_seen]))
+    n = kwargs["control_steps_per_decision"]
+    ends = np.minimum(np.arange(1, len(forces) + 1) * n, len(trace["f_true_n"]) - 1)
+    np.testing.assert_array_equal(trace["f_true_n"][ends], forces)
+
+
+def test_ending_early_never_pays():
+    """A terminating decision is charged the worst the rest could earn: -4 per decision left."""
+    env = gym.make("FTI/GainTuning-v1", scenario="paper/fig6")
+    env.reset(seed=0)
+    n_total = math.ceil(env.unwrapped.scenario.n_control_steps / 10)
+    k, ret = 0, 0.0
+    while True:  # loop gain 1e6 at the sampled limit: unstable on the arm
+        _, r, term, trunc, info = env.step(np.array([1.0, 1.0, 0.0], np.float32))
+        k += 1
+        ret += r
+        if term or trunc:
+            break
+    assert term, "the fastest loop should trip a limit on the arm"
+    assert k < n_total and info["reward_terminal"] == pytest.approx(-4.0 * (n_total - k))
+
+
+def test_domain_randomization_draws_in_range_and_restores_the_plant():
+    cfg = {"payload_kg": [0.0, 0.5], "joint_damping_scale": [0.5, 2.0], "inner_gain_scale": [0.8, 1.25],
+           "sensor_noise_std_n": [0.0, 1.0], "sensor_bias_n": [-0.5, 0.5]}
+    env = gym.make("FTI/GainTuning-v1", randomize=cfg)
+    u = env.unwrapped
+    plant = u._plant
+    for seed in range(5):
+        env.reset(seed=seed)
+        m = u.inner.model
+        payload = m.body_mass[plant.tool_body] - plant.mass0
+        scale = m.dof_damping[:7] / plant.damping0
+        assert 0.0 <= payload <= 0.5 and 0.5 <= scale[0] <= 2.0 and np.allclose(scale, scale[0])
+        assert 0.8 <= u.inner.inner.k_x / plant.k_x0 <= 1.25
+        s = u.scenario.sensor
+        assert 0.0 <= s.noise_std_n <= 1.0 and -0.5 <= s.bias_n <= 0.5
+    with pytest.raises(ConfigError, match="payload_k"):
+        DomainRandomization.from_config({"payload_k": [0, 1]})
+    with pytest.raises(ConfigError, match="joint_damping_scale"):
+        DomainRandomization.from_config({"joint_damping_scale": [0.0, 2.0]})
+    with pytest.raises(ConfigError, match="low <= high"):
+        DomainRandomization.from_config({"sensor_bias_n": [1.0, -1.0]})
+
+
+def test_learning_curve_interval_is_the_t_interval(tmp_path):
+    import json
+
+    from agents.learning_curves import main, mean_ci, read_curves
+
+    scores = {0: [10.0, 20.0, 30.0], 1: [14.0, 26.0, 33.0], 2: [12.0, 23.0, 36.0]}
+    for seed, vals in scores.items():
+        d = tmp_path / "m" / f"seed{seed}"
+        d.mkdir(parents=True)
+        lines = [{"timesteps": 100 * (i + 1), "score": v, "failure_rate": 0.0} for i, v in enumerate(vals)]
+        d.joinpath("curves.jsonl").write_text("\n".join(json.dumps(x) for x in lines))
+    steps, mean, lo, hi = mean_ci(read_curves(tmp_path / "m"), "score")
+    np.testing.assert_array_equal(steps, [100, 200, 300])
+    # by hand at step 100: values 10, 14, 12 -> mean 12, sd 2, t(0.975, 2) = 4.302653
+    assert mean[0] == pytest.approx(12.0) and hi[0] - mean[0] == pytest.approx(4.302653 * 2 / math.sqrt(3), rel=1e-6)
+    assert main([str(tmp_path / "m"), "--out", str(tmp_path / "c.png")]) == 0 and (tmp_path / "c.png").stat().st_size
+    assert main([str(tmp_path), "--out", str(tmp_path / "d.png")]) == 2  # no seed*/curves.jsonl there
