@@ -103,9 +103,16 @@ class SpringWallContact:
         self.m.actuator_biasprm[self.act, :3] = 0.0
 
     def update(self, d: mujoco.MjData, k_e_n_per_m: float, x_e_m: float, slope: float, z_m: float) -> None:
-        """The surface's tangent line at height z: ``x = x_e + slope (z' - z)``, stiffness k_e."""
+        """The surface's tangent line at height z: ``x = x_e + slope (z' - z)``, stiffness k_e.
+
+        A new direction (gear) also needs the actuator's length and moment arm that ``mj_step1``
+        computed with the old one: ``mj_transmission`` redoes them, else the first substep after a
+        change of slope would press with the old line's length (hundreds of N at an indent's kink)."""
         c = x_e_m - slope * z_m
-        self.m.actuator_gear[self.act, 2] = -slope
+        gear = self.m.actuator_gear[self.act]
+        if gear[2] != -slope:
+            gear[2] = -slope
+            mujoco.mj_transmission(self.m, d)
         bias = self.m.actuator_biasprm[self.act]
         bias[0] = k_e_n_per_m * c
         bias[1] = -k_e_n_per_m

@@ -160,8 +160,10 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         return self._start_pose_cache[key]
 
     def _measure(self, f_d: float) -> Sample:
-        """The wall state, the true and the measured force, and the force error at the current state."""
+        """The wall state, the true and the measured force at the current state and time. The wall is
+        first refreshed there, so the force reported is the one the physics applies from this sample on."""
         ws = self._ws = self.wall.state(self.data, self._t)
+        self.wall.update(self.data, self._t, ws.s_m)
         f_true = self.wall.force_n(self.data, ws)
         return Sample(f_true, self._sensor.measure(f_true, self.np_random), f_d)
 
@@ -195,7 +197,6 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._terminated = False
         self._t_tol = 0.5 / sc.physics_hz
         mujoco.mj_forward(m, d)
-        self.wall.update(d, 0.0, 0.0)
         mujoco.mj_step1(m, d)
         smp = self._sample = self._measure(sc.force(0.0))
         self._e_f = smp.f_d_n - smp.f_measured_n
@@ -242,17 +243,23 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._p_c[0] = sc.x_d_m - self._x_dc
         self._p_c[2] = sc.motion.z_start_m + s_d
         self._v_ff[2] = v_s
-        self.wall.update(d, self._t, self.wall.s_m(d))
         d.ctrl[:N_JOINTS] = self.inner.torques(d, self._p_c, self._v_ff)
         return a
 
     def _physics(self) -> None:
-        """The control period's physics substeps, torques held; positions and velocities current after."""
-        m, d, n = self.model, self.data, self.scenario.substeps
-        mujoco.mj_step2(m, d)
-        if n > 1:
-            mujoco.mj_step(m, d, n - 1)
-        mujoco.mj_step1(m, d)
+        """The control period's physics substeps, torques held. Before each substep the wall is
+        refreshed at the substep's time and the tool's height (k_e(t) and the surface's tangent there;
+        the first substep's was set at the last sample), so the force the physics applies follows the
+        true profile and stiffness schedule to the precision of one substep. Positions and
+        velocities are current after."""
+        sc = self.scenario
+        m, d, n = self.model, self.data, sc.substeps
+        t0, h = self._t, 1.0 / sc.physics_hz
+        for i in range(n):
+            if i:
+                self.wall.update(d, t0 + i * h, self.wall.s_m(d))
+            mujoco.mj_step2(m, d)
+            mujoco.mj_step1(m, d)
 
     def _after_step(self) -> Sample:
         """Advance the clock; unless the state diverged, measure the force and update e_f and de_f/dt."""

@@ -142,3 +142,70 @@ def test_tilt_keeps_its_config_name():
     assert p.to_config() == {"kind": "tilt", "slope": -0.02}
     assert p.offset(0.1) == pytest.approx(-0.002) and p.slope(0.3) == -0.02
     assert math.isclose(p.params["slope"], -0.02)
+
+
+def _record_applied_forces(monkeypatch, env):
+    """Wrap mj_step2 to record, for every physics substep, its start time, the tool tip's (x, z) and
+    the force the wall actuator applied during it (MuJoCo computes actuation at the substep's start)."""
+    import mujoco
+
+    act = env.model.actuator("wall_spring").id
+    site = env.model.site("tool_tip").id
+    rows = []
+    orig = mujoco.mj_step2
+
+    def step2(m, d):
+        t, (x, _, z) = d.time, d.site_xpos[site].copy()
+        orig(m, d)
+        rows.append((t, x, z, -d.actuator_force[act]))
+
+    monkeypatch.setattr(mujoco, "mj_step2", step2)
+    return rows
+
+
+def _moving_press(profile, stiffness):
+    return scenario_dict("paper/fig6", wall={"x_e_m": 0.4, "profile": profile, "stiffness": stiffness},
+                         x_d_m=0.43, duration_s=6.0,
+                         motion={"length_m": 0.4, "start_s": 0.5, "end_s": 5.5, "z_start_m": 0.3})
+
+
+@pytest.mark.parametrize("case", ["switch", "indent_edges"])
+def test_applied_force_follows_the_true_wall_every_substep_and_is_the_reported_one(monkeypatch, case):
+    """Issue 10.4: the wall force MuJoCo applies in every substep is k_e(t) max(0, x - x_e(s)) of the
+    true schedule and profile at that substep's start (written out here independently of the code),
+    and the force the env reports at a sample is the one applied from that instant."""
+    if case == "switch":  # a switch between two samples and between two substeps
+        t_sw = 3.00025
+        stiffness = {"kind": "piecewise", "k_e_n_per_m": [2e4, 1e4], "switch_times_s": [t_sw]}
+        profile = {"kind": "flat"}
+
+        def true_force(t, x, s):
+            return (2e4 if t < t_sw else 1e4) * max(0.0, x - 0.4)
+    else:  # kinks at s = 0.1, 0.2, 0.3, crossed mid-step as the tool moves up the wall
+        stiffness = {"kind": "constant", "k_e_n_per_m": 1e4}
+        profile = {"kind": "indent", "depth_m": 0.005, "center_m": 0.2, "half_width_m": 0.1}
+
+        def true_force(t, x, s):
+            x_e = 0.4 + 0.005 * max(0.0, 1.0 - abs(s - 0.2) / 0.1)
+            return 1e4 * max(0.0, x - x_e)
+    env = gym.make("FTI/ForceTracking-v0", scenario=_moving_press(profile, stiffness)).unwrapped
+    env.reset(seed=0)
+    rows = _record_applied_forces(monkeypatch, env)
+    reported = {}
+    for _ in range(int(5.0 * 500)):
+        _, _, term, _, info = env.step(np.array([0.1], np.float32))  # x_c = 0.41: 10 mm into the wall
+        assert not term
+        reported[round(info["t_s"] / 0.0005)] = info["f_true_n"]
+    rows = np.array(rows)
+    assert len(rows) == 4 * len(reported)  # every physics substep (2 kHz / 500 Hz) went through mj_step2
+    expected = np.array([true_force(t, x, z - 0.3) for t, x, z, _ in rows])
+    assert np.all(expected[len(rows) // 10:] > 0)  # pressing throughout
+    np.testing.assert_allclose(rows[:, 3], expected, rtol=0, atol=1e-6)
+    by_substep = {round(t / 0.0005): f for t, _, _, f in rows}
+    for n, f in reported.items():  # the force reported at a sample is the one applied from it on
+        if n in by_substep:
+            assert f == pytest.approx(by_substep[n], abs=1e-9)
+    if case == "switch":  # the switch shows up at the first substep after it, not a sample later
+        i = int(np.searchsorted(rows[:, 0], t_sw))
+        assert rows[i, 0] > t_sw > rows[i - 1, 0]
+        assert rows[i - 1, 3] > 1.8 * rows[i, 3]
