@@ -2,7 +2,9 @@
 walls of unknown stiffness and shape. Importing it (or ``gym.register_envs(fti_env)``)
 registers the ids that need nothing above this package:
 
-- ``FTI/ForceTracking-v0`` (:mod:`fti_env.force_tracking_v0`): the action sets the compliant offset x_dc.
+- ``FTI/ForceTracking-v0`` (:mod:`fti_env.force_tracking_v0`): the action sets the compliant offset x_dc;
+  ``gym.make_vec(id, num_envs=N, vectorization_mode="vector_entry_point")`` steps N of them in one
+  process (:mod:`fti_env.vector_env`).
 
 ``import fti`` registers every id, including those built over a control law
 (``FTI/GainTuning-v0`` in :mod:`agents`).
@@ -12,4 +14,5 @@ from gymnasium.envs.registration import register
 
 __version__ = "0.1.0"
 
-register(id="FTI/ForceTracking-v0", entry_point="fti_env.force_tracking_v0:ForceTrackingEnv")
+register(id="FTI/ForceTracking-v0", entry_point="fti_env.force_tracking_v0:ForceTrackingEnv",
+         vector_entry_point="fti_env.vector_env:ForceTrackingVectorEnv")
