@@ -7,6 +7,7 @@ after. ``s(t)`` is the distance travelled, the argument of the wall profile.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from fti_env.validation import ConfigError, as_float, check_keys, non_negative
@@ -48,6 +49,15 @@ class Motion:
         v = L * (30 * u**2 - 60 * u**3 + 30 * u**4) / dur
         a = L * (60 * u - 180 * u**2 + 120 * u**3) / dur**2
         return s, v, a
+
+    def peak_speed_m_s(self) -> float:
+        """max ds/dt (m/s): the minimum-jerk profile peaks at mid-move at 15/8 length / duration."""
+        return 1.875 * self.length_m / (self.end_s - self.start_s)
+
+    def peak_acceleration_m_s2(self) -> float:
+        """max |d2s/dt2| (m/s^2): 10 / sqrt(3) length / duration^2, at u = 1/2 -+ sqrt(3)/6."""
+        dur = self.end_s - self.start_s
+        return 10.0 / math.sqrt(3.0) * self.length_m / dur / dur
 
     def to_config(self) -> dict:
         return {"length_m": self.length_m, "start_s": self.start_s, "end_s": self.end_s, "z_start_m": self.z_start_m}

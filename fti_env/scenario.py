@@ -15,11 +15,16 @@ Scenario keys (SI units; defaults in brackets):
 - ``motion``: the move along the wall (:mod:`fti_env.motion`) [0.4 m up over 0.5..9.5 s]
 - ``initial``: ``{kind: just_contact}`` (the paper: tool touching the wall, f = 0)
   or ``{kind: approach, gap_m: 0.01}`` (start gap_m in front of the wall) [just_contact]
-- ``duration_s`` [10.0], ``control_hz`` [500], ``physics_hz`` [2000]: physics_hz
-  must be a multiple of control_hz and >= 2000
+- ``duration_s`` [10.0] (at most 60), ``control_hz`` [500], ``physics_hz`` [2000]: physics_hz
+  must be a multiple of control_hz, >= 2000 and <= 100000
 - ``sensor``: ``ideal`` or a sensor model (:mod:`fti_env.force_sensor`) [ideal]
 - ``safety_force_n`` [300]: a force above it ends the episode (``safety_limit``)
 - ``contact_loss_limit_s`` [1.0]: after first contact, losing contact for longer ends it (``contact_lost``)
+
+Beyond each key's own bounds, a scenario must be physically feasible
+(:func:`fti_env.feasibility.check_feasible`: k_e against the physics rate, f_d against
+the safety limit and the arm's strength, the surface inside the workspace and slow
+enough to follow, ...).
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ from typing import Any
 
 from fti_env.contact import CONTACT_MODELS
 from fti_env.desired_force import DesiredForce
+from fti_env.feasibility import MAX_DURATION_S, MAX_PHYSICS_HZ
 from fti_env.force_sensor import SensorModel
 from fti_env.motion import Motion
 from fti_env.validation import ConfigError, as_float, as_int, check_keys, choice, positive
@@ -116,10 +122,11 @@ class Scenario:
         else:
             check_keys("initial", init, ["kind"])
         control_hz = as_int("control_hz", cfg.get("control_hz", 500), low=1)
-        physics_hz = as_int("physics_hz", cfg.get("physics_hz", 2000), low=2000)
+        physics_hz = as_int("physics_hz", cfg.get("physics_hz", 2000), low=2000, high=MAX_PHYSICS_HZ)
         if physics_hz % control_hz:
             raise ConfigError(f"physics_hz: must be a multiple of control_hz ({control_hz}), got {physics_hz}")
-        duration = positive("duration_s", cfg.get("duration_s", 10.0))
+        duration = as_float("duration_s", cfg.get("duration_s", 10.0), low=0.0, low_inclusive=False,
+                            high=MAX_DURATION_S)
         if abs(duration * control_hz - round(duration * control_hz)) > 1e-9:
             raise ConfigError(f"duration_s: must be a whole number of control periods (1/{control_hz} s), got {duration}")
         motion = Motion.from_config(cfg.get("motion"))

@@ -42,7 +42,10 @@ def as_float(field: str, value: Any, *, low: float | None = None, high: float | 
             raise ConfigError(f"{field}: expected a number, got {value!r}") from None
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ConfigError(f"{field}: expected a number, got {value!r}")
-    value = float(value)
+    try:
+        value = float(value)
+    except OverflowError:  # an int beyond the float range
+        raise ConfigError(f"{field}: must be finite, got an integer of {len(str(abs(value)))} digits") from None
     if not math.isfinite(value):
         raise ConfigError(f"{field}: must be finite, got {value}")
     if low is not None and (value < low or (value == low and not low_inclusive)):
@@ -64,12 +67,14 @@ def non_negative(field: str, value: Any) -> float:
     return as_float(field, value, low=0.0)
 
 
-def as_int(field: str, value: Any, *, low: int | None = None) -> int:
-    """An integer (bools rejected) >= low."""
+def as_int(field: str, value: Any, *, low: int | None = None, high: int | None = None) -> int:
+    """An integer (bools rejected) in [low, high]."""
     if isinstance(value, bool) or not isinstance(value, int):
         raise ConfigError(f"{field}: expected an integer, got {value!r}")
     if low is not None and value < low:
         raise ConfigError(f"{field}: must be >= {low}, got {value}")
+    if high is not None and value > high:
+        raise ConfigError(f"{field}: must be <= {high}, got {value}")
     return value
 
 

@@ -1,0 +1,307 @@
+"""Physical feasibility of a scenario: reject, before any run, what no controller could survive
+or what the simulator cannot integrate faithfully.
+
+:func:`check_feasible` is the one validator; :meth:`fti_env.scenario.Scenario.from_config`
+calls it, so every preset, suite entry and family draw passes through it. Each
+error names the field, its value and the bound. The rules:
+
+1. **Wall stiffness against the physics rate.** Between control steps the tool
+   presses on the spring wall with joint torques held constant, so the contact is
+   a spring on the arm. Linearised, ``M q'' = -k_e j^T j q`` with ``j`` the tool
+   Jacobian's row along the spring's direction ``g = (1, 0, -x_e'(s))``. The
+   stiffness has rank one, so its only non-zero mode has
+   ``omega^2 = k_e j M^-1 j^T = k_e / m_eff``, where ``m_eff = 1 / (j M^-1 j^T)`` is
+   the arm's effective mass at the tool along ``g`` (all joints free, armature
+   included). MuJoCo's Euler and implicitfast integrators take that spring
+   explicitly, semi-implicit in time: ``v+ = v - h omega^2 x``, ``x+ = x + h v+``
+   (the joints' damping is implicit and only widens the bound, by ``2 h c / m``).
+   The step matrix ``[[1 - h^2 omega^2, h], [-h omega^2, 1]]`` has determinant 1
+   and trace ``2 - h^2 omega^2``, so its eigenvalues stay on the unit circle iff
+   ``|2 - h^2 omega^2| < 2``, i.e. ``omega h < 2``: the stability limit
+   ``k_e < 4 m_eff / h^2`` (:func:`stability_limit_n_per_m`). Inside it the discrete
+   oscillation has frequency ``(2 / h) asin(omega h / 2)`` and its invariant
+   ``x^2 (1 - (omega h / 2)^2) + v^2 / omega^2`` magnifies the force swing by
+   ``1 / sqrt(1 - (omega h / 2)^2)``, without bound at the limit.
+   ``tests/test_scenario_validation.py`` checks the limit on the arm itself: at
+   0.99 of it a press stays bounded, at 1.01 it diverges. A stable but distorted
+   contact is still not the paper's wall, so the rule keeps ``omega h <= 1/2``
+   (:data:`OMEGA_H_MAX`): the force swing within 3.3 % and the frequency within
+   1.1 % of the continuous wall's, at least 4 pi = 12.6 physics steps per period
+   of the contact mode; that is ``k_e <= m_eff / (16 h^2)`` less a factor
+   ``1 + x_e'^2`` for a sloped surface. ``m_eff`` is the smallest over the
+   workspace (:data:`WORKSPACE_X_M` x :data:`WORKSPACE_Z_M`, start poses from the
+   arm's IK) and over the surface directions the profile allows, about 2.9 kg:
+   the bound is about 3e6 N/m at 2 kHz and 3e8 N/m at 20 kHz. (Measured: k_e = 1e7
+   N/m at 2 kHz gives a force swing ten times that at 20 kHz; 1e8 trips the
+   safety limit at 2 kHz and holds at 20 kHz.)
+2. **f_d below the safety limit and within the arm's strength**: ``max_t f_d(t) <
+   safety_force_n`` (a controller that tracks f_d exactly would otherwise end the
+   episode) and ``max_t f_d(t) <=`` the force the motors can press along the normal
+   at rest at every pose of the workspace (:func:`max_press_force_n`: the torque
+   limits less gravity, through ``J_x^T``; about 277 N, the wrist's 40 N m binding).
+3. **A stiffness switch at fixed penetration scales the force by the ratio at
+   once**: ``k_e[i+1] / k_e[i] * f_d(t_switch-) < safety_force_n``.
+4. **f_d bandwidth against the control rate**: a sine f_d needs
+   ``frequency_hz <= control_hz / 10`` (at least 10 control samples per period, the
+   usual rule for sampled control; the Nyquist rate ``control_hz / 2`` is where the
+   sampled f_d stops being a sine at all).
+5. **Times inside the episode**: switch times of k_e and f_d and a ramp's
+   ``start_s`` and ``end_s`` within ``[0, duration_s]``.
+6. **Episode size**: ``duration_s <= MAX_DURATION_S`` (60 s: six times the
+   paper's 10 s runs; an episode's trace grows with its length, and a run of 1e9 s
+   never ends) and ``physics_hz <= MAX_PHYSICS_HZ`` (100 kHz: 6e6 MuJoCo steps
+   per 60 s episode, about 20 s of compute; 50 times the default).
+7. **The wall inside the workspace**: over the motion (``s`` in
+   ``[0, motion.length_m]``) the surface ``x_e(s)``, the start ``x_e(0) - gap_m`` and
+   the pressed position ``x_e(s) + max f_d / min k_e`` stay inside
+   :data:`WORKSPACE_X_M`, where the arm reaches with the tool along the normal.
+8. **A wall the arm can follow.** The surface moves along the normal at
+   ``v_n = |x_e'(s)| ds/dt``; the arm's inner loop is a first-order position loop
+   of gain ``K_x`` (:class:`fti_env.arm.InnerLoop`), so a command that follows the
+   surface as the tool reaches it lags by ``v_n / K_x`` and presses
+   ``k_e v_n / K_x`` harder: ``max k_e * max |x_e'| * max ds/dt / K_x + max f_d <
+   safety_force_n``. A discontinuous surface (a step of zero width) moves
+   infinitely fast and never passes. The motion itself stays within
+   :data:`MAX_TOOL_SPEED_M_S` (1 m/s, five times the shipped families' 0.21 m/s) and
+   :data:`MAX_TOOL_ACCELERATION_M_S2` (10 m/s^2: the tool's 3-12 kg effective mass
+   then costs at most about 120 N of inertia, under half the arm's press budget);
+   a teleport (``end_s - start_s`` near 0) never passes.
+9. **A sensor error below the safety limit**: ``|bias_n|``, ``noise_std_n`` and
+   ``resolution_n`` each below ``safety_force_n``; a ``resolution_n`` of 0 (none) or
+   at least :data:`MIN_RESOLUTION_N` (1e-6 N: a finer quantum is no quantisation, and
+   f / 5e-324 overflows).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from typing import TYPE_CHECKING
+
+import mujoco
+import numpy as np
+
+from fti_env.arm import InnerLoop, load_model, solve_start_pose
+from fti_env.validation import ConfigError
+
+if TYPE_CHECKING:  # a type only: scenario.py imports this module
+    from fti_env.scenario import Scenario
+
+OMEGA_H_MAX = 0.5
+MAX_DURATION_S = 60.0
+MAX_PHYSICS_HZ = 100_000
+SINE_SAMPLES_PER_PERIOD = 10
+MAX_TOOL_SPEED_M_S = 1.0
+MAX_TOOL_ACCELERATION_M_S2 = 10.0
+MIN_RESOLUTION_N = 1e-6
+WORKSPACE_X_M = (0.25, 0.6)
+WORKSPACE_Z_M = (0.25, 0.75)
+_GRID_X = np.linspace(*WORKSPACE_X_M, 8)
+_GRID_Z = np.linspace(*WORKSPACE_Z_M, 6)
+_SURFACE_SAMPLES = 401
+
+
+# ---------------------------------------------------------------------- physics of rule 1
+def tool_inverse_mass(model: mujoco.MjModel, qpos: np.ndarray) -> np.ndarray:
+    """``J_p M^-1 J_p^T`` (1/kg, 3x3, world frame) of the tool tip at joint angles ``qpos``:
+    ``g^T A g`` is the inverse effective mass along a unit direction ``g``."""
+    d = mujoco.MjData(model)
+    d.qpos[: len(qpos)] = qpos
+    mujoco.mj_forward(model, d)
+    jac = np.zeros((3, model.nv))
+    mujoco.mj_jacSite(model, d, jac, None, model.site("tool_tip").id)
+    m_inv_jt = np.zeros((3, model.nv))
+    mujoco.mj_solveM(model, d, m_inv_jt, jac)
+    return jac @ m_inv_jt.T
+
+
+def stability_limit_n_per_m(inverse_mass_per_kg: float, physics_hz: float) -> float:
+    """The spring stiffness at which the semi-implicit step diverges: ``4 m_eff / h^2``."""
+    return 4.0 * physics_hz**2 / inverse_mass_per_kg
+
+
+def max_press_force_n(model: mujoco.MjModel, qpos: np.ndarray) -> float:
+    """The largest force (N) the motors can press along +x at the tool, at rest at ``qpos``: the
+    largest f with ``|tau_gravity + J_x^T f| <= tau_max`` joint by joint."""
+    d = mujoco.MjData(model)
+    d.qpos[: len(qpos)] = qpos
+    mujoco.mj_forward(model, d)
+    jac = np.zeros((3, model.nv))
+    mujoco.mj_jacSite(model, d, jac, None, model.site("tool_tip").id)
+    f_max = math.inf
+    for act in range(model.nu):
+        if model.actuator_trntype[act] != mujoco.mjtTrn.mjTRN_JOINT:
+            continue
+        dof = model.jnt_dofadr[model.actuator_trnid[act, 0]]
+        lo, hi = model.actuator_ctrlrange[act]
+        j, g = jac[0, dof], d.qfrc_bias[dof]
+        if abs(j) > 1e-9:
+            f_max = min(f_max, ((hi if j > 0 else lo) - g) / j)
+    return f_max
+
+
+@functools.lru_cache(maxsize=1)
+def _workspace() -> tuple[np.ndarray, float]:
+    """Over the IK start poses of the workspace grid: the (x, z) blocks of ``J_p M^-1 J_p^T``
+    (n, 2, 2) and the smallest :func:`max_press_force_n`."""
+    model = load_model()
+    blocks, press = [], []
+    for x in _GRID_X:
+        for z in _GRID_Z:
+            q = solve_start_pose(model, np.array([x, 0.0, z]))
+            blocks.append(tool_inverse_mass(model, q)[np.ix_([0, 2], [0, 2])])
+            press.append(max_press_force_n(model, q))
+    return np.array(blocks), float(min(press))
+
+
+def arm_press_limit_n() -> float:
+    """The force the arm's motors can press along the normal at every pose of the workspace (N)."""
+    return _workspace()[1]
+
+
+def worst_inverse_mass_per_kg(max_abs_slope: float) -> float:
+    """max over the workspace grid and over surface slopes in [-sigma, sigma] of ``g^T A g``,
+    ``g = (1, -slope)`` unnormalised (the spring's gear, so its stiffness is ``k_e |g|^2``
+    along the unit direction). ``g^T A g`` is convex in the slope: the ends are the worst."""
+    a = _workspace()[0]
+    s = max_abs_slope
+    worst = [a[:, 0, 0] + s * s * a[:, 1, 1] + sign * 2.0 * s * a[:, 0, 1] for sign in (-1.0, 1.0)]
+    return float(np.max(worst))
+
+
+def stiffness_bound_n_per_m(physics_hz: float, max_abs_slope: float = 0.0) -> float:
+    """The largest k_e rule 1 accepts: ``omega h <= OMEGA_H_MAX`` at the worst pose and direction."""
+    return OMEGA_H_MAX**2 * physics_hz**2 / worst_inverse_mass_per_kg(max_abs_slope)
+
+
+@functools.lru_cache(maxsize=1)
+def inner_loop_gain_per_s() -> float:
+    """K_x of the arm's inner position loop (1/s)."""
+    return float(InnerLoop(load_model()).k_x)
+
+
+# ---------------------------------------------------------------------- the surface
+def surface_extent(sc: "Scenario") -> tuple[float, float, float]:
+    """(min delta, max delta, max |slope|) of the wall profile over s in [0, motion.length_m];
+    ``inf`` slope where the surface is discontinuous (a zero-width step)."""
+    prof = sc.wall.profile
+    length = sc.motion.length_m
+    s = np.linspace(0.0, length, _SURFACE_SAMPLES)
+    kinks = [k for k in prof.kinks() if 0.0 <= k <= length]
+    s = np.unique(np.concatenate([s, kinks]))
+    try:
+        offsets = np.array([prof.offset(v) for v in s])
+        slopes = np.array([abs(prof.slope(v)) for v in s])
+    except (ArithmeticError, ValueError) as exc:  # e.g. sin(inf) of a wavelength of 1e-320 m
+        raise ConfigError(f"wall.profile: the {prof.kind!r} surface cannot be evaluated over the motion "
+                          f"({exc}): {prof.to_config()}") from None
+    max_slope = float(np.max(slopes))
+    for k in kinks:  # a jump far larger than the sampled slopes allow over eps is a discontinuity
+        eps = 1e-9
+        if k - eps >= 0.0 and abs(prof.offset(k) - prof.offset(k - eps)) > 10.0 * max_slope * eps + 1e-12:
+            max_slope = math.inf
+    if not (np.all(np.isfinite(offsets)) and np.all(np.isfinite(slopes))):
+        max_slope = math.inf
+    return float(np.min(offsets)), float(np.max(offsets)), max_slope
+
+
+# ---------------------------------------------------------------------- the validator
+def check_feasible(sc: "Scenario") -> None:
+    """Raise :class:`ConfigError` for the first rule of the module docstring that ``sc`` breaks."""
+    safety = sc.safety_force_n
+    # 6. episode size first: the rest is cheap but meaningless for an absurd episode
+    if sc.duration_s > MAX_DURATION_S:
+        raise ConfigError(f"duration_s: {sc.duration_s:g} s exceeds the bound {MAX_DURATION_S:g} s")
+    if sc.physics_hz > MAX_PHYSICS_HZ:
+        raise ConfigError(f"physics_hz: {sc.physics_hz} exceeds the bound {MAX_PHYSICS_HZ}")
+
+    # 5. times inside the episode
+    times = [(f"wall.stiffness.switch_times_s[{i}]", t) for i, t in enumerate(sc.wall.stiffness.switch_times_s)]
+    p = sc.force.params
+    if sc.force.kind == "step":
+        times += [(f"force.switch_times_s[{i}]", t) for i, t in enumerate(p["switch_times_s"])]
+    elif sc.force.kind == "ramp":
+        times += [("force.start_s", p["start_s"]), ("force.end_s", p["end_s"])]
+    for name, t in times:
+        if not 0.0 <= t <= sc.duration_s:
+            raise ConfigError(f"{name}: {t:g} s is outside the episode [0, duration_s = {sc.duration_s:g}] s")
+
+    # 2. f_d below the safety limit and within the arm's strength
+    f_max = sc.force.max_n()
+    if f_max >= safety:
+        raise ConfigError(f"force: max f_d {f_max:g} N must be below safety_force_n = {safety:g} N")
+    if f_max > arm_press_limit_n():
+        raise ConfigError(f"force: max f_d {f_max:g} N exceeds {arm_press_limit_n():.4g} N, what the arm's motors "
+                          f"can press at every pose of the workspace")
+
+    # 4. f_d bandwidth
+    if sc.force.kind == "sine":
+        f_hz = p["frequency_hz"]
+        bound = sc.control_hz / SINE_SAMPLES_PER_PERIOD
+        if f_hz > bound:
+            raise ConfigError(f"force.frequency_hz: {f_hz:g} Hz exceeds control_hz / {SINE_SAMPLES_PER_PERIOD} = "
+                              f"{bound:g} Hz (control Nyquist rate {sc.control_hz / 2:g} Hz)")
+
+    # 3. stiffness switches
+    k = sc.wall.stiffness.values_n_per_m
+    for i, t in enumerate(sc.wall.stiffness.switch_times_s):
+        f_before = max(sc.force(t - sc.control_period_s), sc.force(math.nextafter(t, -math.inf)))
+        f_after = k[i + 1] / k[i] * f_before
+        if f_after >= safety:
+            raise ConfigError(
+                f"wall.stiffness.k_e_n_per_m[{i + 1}]: the switch {k[i]:g} -> {k[i + 1]:g} N/m at t = {t:g} s "
+                f"scales f_d = {f_before:g} N by {k[i + 1] / k[i]:g} to {f_after:g} N, not below "
+                f"safety_force_n = {safety:g} N")
+
+    # 9. sensor
+    for name in ("bias_n", "noise_std_n", "resolution_n"):
+        value = abs(getattr(sc.sensor, name))
+        if value >= safety:
+            raise ConfigError(f"sensor.{name}: |{value:g}| N must be below safety_force_n = {safety:g} N")
+    if 0.0 < sc.sensor.resolution_n < MIN_RESOLUTION_N:
+        raise ConfigError(f"sensor.resolution_n: {sc.sensor.resolution_n:g} N is below {MIN_RESOLUTION_N:g} N "
+                          f"(use 0 for no quantisation)")
+
+    # 7. workspace
+    d_lo, d_hi, max_slope = surface_extent(sc)
+    lo, hi = WORKSPACE_X_M
+    x_lo, x_hi = sc.wall.x_e_m + d_lo, sc.wall.x_e_m + d_hi
+    if not (lo <= x_lo and x_hi <= hi):
+        raise ConfigError(f"wall.profile: the surface spans x = [{x_lo:g}, {x_hi:g}] m over the motion, outside "
+                          f"the workspace [{lo:g}, {hi:g}] m")
+    x_start = sc.wall.surface_m(0.0) - sc.gap_m
+    if x_start < lo:
+        raise ConfigError(f"initial.gap_m: the start x_e(0) - gap_m = {x_start:g} m is outside the workspace "
+                          f"[{lo:g}, {hi:g}] m")
+    k_min, k_max = min(k), max(k)
+    x_pressed = x_hi + f_max / k_min
+    if x_pressed > hi:
+        raise ConfigError(f"wall.stiffness.k_e_n_per_m: pressing f_d = {f_max:g} N into k_e = {k_min:g} N/m puts "
+                          f"the tool at x = {x_pressed:g} m, beyond the workspace bound {hi:g} m")
+
+    # 8. a wall (and a motion) the arm can follow
+    v_s, a_s = sc.motion.peak_speed_m_s(), sc.motion.peak_acceleration_m_s2()
+    if not v_s <= MAX_TOOL_SPEED_M_S:
+        raise ConfigError(f"motion: peak speed {v_s:g} m/s (length_m / (end_s - start_s) x 15/8) exceeds "
+                          f"{MAX_TOOL_SPEED_M_S:g} m/s")
+    if not a_s <= MAX_TOOL_ACCELERATION_M_S2:
+        raise ConfigError(f"motion: peak acceleration {a_s:g} m/s^2 exceeds {MAX_TOOL_ACCELERATION_M_S2:g} m/s^2")
+    if math.isinf(max_slope):
+        raise ConfigError(f"wall.profile: the {sc.wall.profile.kind!r} surface is discontinuous over the motion "
+                          f"(it moves the wall by a finite height in zero time), which no arm can follow")
+    v_n = max_slope * sc.motion.peak_speed_m_s()
+    f_lag = k_max * v_n / inner_loop_gain_per_s()
+    if f_lag + f_max >= safety:
+        raise ConfigError(
+            f"wall.profile: the surface moves along the normal at up to {v_n:g} m/s (slope {max_slope:g} x "
+            f"speed {sc.motion.peak_speed_m_s():g} m/s); the arm (K_x = {inner_loop_gain_per_s():g} 1/s) lags "
+            f"{v_n / inner_loop_gain_per_s():g} m into k_e = {k_max:g} N/m: {f_lag:g} N above f_d = {f_max:g} N, "
+            f"not below safety_force_n = {safety:g} N")
+
+    # 1. stiffness against the physics rate
+    bound = stiffness_bound_n_per_m(sc.physics_hz, max_slope)
+    if k_max > bound:
+        raise ConfigError(
+            f"wall.stiffness.k_e_n_per_m: {k_max:g} N/m exceeds {bound:.3g} N/m, the bound at physics_hz = "
+            f"{sc.physics_hz} (omega h <= {OMEGA_H_MAX:g} for the arm's effective mass at the tool, surface "
+            f"slope {max_slope:g}); raise physics_hz or lower k_e")
