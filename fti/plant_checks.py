@@ -118,4 +118,11 @@ def report() -> str:
             lines.append(f"  {contact:7s}  {k_e:9.0e}  {r['penetration_m'] * 1e3:16.4f}  {r['f_reported_n']:8.3f}  "
                          f"{r['rel_error_reported']:+17.2e}   {r['rel_error_torques']:+22.2e}   "
                          f"{r['inner_loop_error_m'] * 1e3:+.4f}")
+    lines.append("inner-loop static stiffness f / (x_c - x) along the paper's path (k_e = 1e4 N/m press; "
+                 "docs/inner_loop.md):")
+    lines.append("  z [m]  Lambda [kg]  measured [N/m]  Lambda K_x K_v [N/m]")
+    for z in (0.3, 0.5, 0.7):
+        r = static_press(1e4, "spring", z_m=z)
+        lines.append(f"  {z:5.2f}  {r['lambda_kg']:11.3f}  {r['static_stiffness_n_per_m']:14.5g}  "
+                     f"{r['predicted_static_stiffness_n_per_m']:20.5g}")
     return "\n".join(lines)
