@@ -6,7 +6,11 @@ while ``rho = (1 + k0 k_f) k_e T / (2 b) < 1`` (T: control period). The tuned pr
 at rho = 0.054 on a 1e4 N/m wall and 0.0054 on a 1e3 N/m one: there is 20-200x of speed
 left, which v0's per-gain log axes reach only by a coordinated move of k_f and b.
 v1 therefore (a) estimates k_e online, (b) shows the policy the loop speed against its
-limit, and (c) lets the action set that speed directly:
+limit on the estimated wall, and (c) lets the action set that speed directly (as rho at
+the prior stiffness, rho_0; the loop's actual rho is rho_0 k_e / 1e4, which the policy
+infers from the estimate). A first version computed b from the estimate itself; its
+centre then scored 80 against the tuned law's 89 on 4 dev walls (the estimate's noise
+entered b), so the estimate is an observation, not a multiplier.
 
 ## Action Space
 
@@ -15,17 +19,17 @@ limit, and (c) lets the action set that speed directly:
 | idx | quantity | a = -1 | a = 0 | a = +1 |
 |-----|----------|--------|-------|--------|
 | 0 | 1 + k0 k_f (steady error f_d / (1 + k0 k_f)) | 1e1 | 5069 (tuned) | 1e6 |
-| 1 | rho, the loop speed over its sampled limit (with the k_e estimate) | 1e-3 | 0.054 (tuned at 1e4 N/m) | 1 |
+| 1 | rho_0, the loop speed over its sampled limit on a 1e4 N/m wall | 1e-3 | 0.054 (tuned) | 1 |
 | 2 | k_v (s) | 1e-8 | 1.16e-3 (tuned) | 1e-2 |
 
-then k_f = ((1 + k0 k_f) - 1) / k0 and ``b = (1 + k0 k_f) k_e_hat T / (2 rho)``. With k0 =
-1e3 N/m and k_e_hat at its prior 1e4 N/m the centre is the tuned preset.
+then k_f = ((1 + k0 k_f) - 1) / k0 and ``b = (1 + k0 k_f) 1e4 T / (2 rho_0)``. With k0 =
+1e3 N/m the centre is the tuned preset (to the 4 digits the table gives).
 
 ## Observation Space
 
 ``Box(-inf, inf, (20,))``: v0's 14 window features (:mod:`agents.gain_schedule`), the
 previous action (3), then log10(k_e_hat / 1e4), the estimate's confidence
-log10(1 + var(x)/VAR_PRIOR_M2) and log10 rho of the gains in force.
+log10(1 + var(x)/VAR_PRIOR_M2) and log10 rho of the gains in force on the estimated wall.
 
 ## Online k_e estimate
 
@@ -124,7 +128,7 @@ class GainSchedulerV1:
         a = np.clip(np.asarray(action, dtype=np.float64).reshape(-1), -1.0, 1.0)
         loop = _axis(a[0], AXES["loop_gain"])
         rho = _axis(a[1], AXES["rho"])
-        b = loop * self.k_e.k_e_n_per_m * dt_s / (2.0 * rho)
+        b = loop * K_E_PRIOR_N_PER_M * dt_s / (2.0 * rho)
         return LeeBussGains(m_kg=1.0, k0_n_per_m=K0_N_PER_M, k_f=(loop - 1.0) / K0_N_PER_M,
                             k_v_s=_axis(a[2], AXES["k_v_s"]), b_n_s_per_m=b)
 

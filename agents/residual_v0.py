@@ -8,7 +8,7 @@ steps. a = 0 is the base law exactly, so training starts from the classical law.
 
 ## Action Space
 
-``Box(-1, 1, (1,))``: the correction over ``max_correction_m`` (default 2 mm).
+``Box(-1, 1, (1,))``: the correction over ``max_correction_m`` (default 0.5 mm: 5 N on a 1e4 N/m wall).
 
 ## Observation Space
 
@@ -17,7 +17,7 @@ previous action.
 
 Rewards, episode end, ``randomize``: :mod:`agents.decision_env`.
 ``gymnasium.make("FTI/Residual-v0", scenario="random/train", base="seraji_colbaugh:tuned",
-max_correction_m=0.002, control_steps_per_decision=5, randomize=None)``
+max_correction_m=0.0005, control_steps_per_decision=5, randomize=None)``
 
 ## Version History
 
@@ -41,7 +41,7 @@ class ResidualSchedule:
     observation_shape = (N_FEATURES,)
     action_shape = (N_ACTIONS,)
 
-    def __init__(self, base: str = DEFAULT_BASE, max_correction_m: float = 0.002, control_steps_per_decision: int = 5):
+    def __init__(self, base: str = DEFAULT_BASE, max_correction_m: float = 0.0005, control_steps_per_decision: int = 5):
         from baselines.registry import make_controller
 
         self.base_spec = str(base)
@@ -85,12 +85,12 @@ class ResidualSchedule:
 
 
 def schedule_from_kwargs(env_kwargs: dict) -> ResidualSchedule:
-    return ResidualSchedule(env_kwargs.get("base", DEFAULT_BASE), env_kwargs.get("max_correction_m", 0.002),
+    return ResidualSchedule(env_kwargs.get("base", DEFAULT_BASE), env_kwargs.get("max_correction_m", 0.0005),
                             env_kwargs.get("control_steps_per_decision", 5))
 
 
 class ResidualEnv(DecisionEnv):
-    def __init__(self, scenario="random/train", base: str = DEFAULT_BASE, max_correction_m: float = 0.002,
+    def __init__(self, scenario="random/train", base: str = DEFAULT_BASE, max_correction_m: float = 0.0005,
                  control_steps_per_decision: int = 5, randomize: dict | None = None, render_mode: str | None = None):
         super().__init__(ResidualSchedule(base, max_correction_m, control_steps_per_decision), scenario, randomize,
                          render_mode, ezpickle_args=(scenario, base, max_correction_m, control_steps_per_decision,

@@ -1,9 +1,9 @@
 # RL-Zoo format: the top-level key is the env id and holds only what `python -m rl_zoo3.train` reads
 # (policy_kwargs and normalize are mappings, never evaluated strings); fti's own settings sit under `fti`.
 # v1: the action sets 1 + k0 k_f, the loop speed over its sampled limit and k_v (agents/gain_tuning_v1.py); centre = tuned
-# The budget used in docs/agents.md: 15000 decisions per seed (about 2 minutes on one shared core).
+# The budget used in docs/agents.md: 50000 decisions (env steps) per seed, 5 seeds, PPO, one shared core at a time.
 FTI/GainTuning-v1:
-  n_timesteps: 15000
+  n_timesteps: 50000
   policy: MlpPolicy
   n_envs: 2
   normalize: {norm_obs: true, norm_reward: true, gamma: 0.98}
@@ -20,6 +20,6 @@ FTI/GainTuning-v1:
   ent_coef: 0.0
 # fti train only (rl_zoo3 reads the env id's key alone)
 fti:
-  eval_freq: 5000
+  eval_freq: 10000
   n_eval_episodes: 4
-  checkpoint_freq: 15000
+  checkpoint_freq: 50000
