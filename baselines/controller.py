@@ -11,6 +11,7 @@ named presets live in ``PRESETS``, and ``tuned`` in ``configs/tuned/`` (:mod:`ba
 from __future__ import annotations
 
 import dataclasses
+import math
 from abc import ABC, abstractmethod
 from typing import ClassVar
 
@@ -48,7 +49,7 @@ class Controller(ABC):
         if not isinstance(gains, self.GAINS):
             raise ConfigError(f"gains: expected {self.GAINS.__name__}, got {type(gains).__name__}")
         self.gains = gains
-        self.dt_s = 0.002
+        self.dt_s = math.nan  # the control period, set by reset() from the env
         self.x_dc_scale_m = 0.2
         self.x_dc = 0.0
 

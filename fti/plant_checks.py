@@ -75,7 +75,9 @@ def static_press(k_e_n_per_m: float, contact: str = "spring", x_c_m: float = 0.4
     piecewise schedule); the expected force is the k_e in force at the end.
     """
     stiff = {"kind": "constant", "k_e_n_per_m": k_e_n_per_m} if stiffness is None else stiffness
-    cfg = {"name": f"press-{contact}", "x_d_m": 0.42, "duration_s": n_steps / 500, "safety_force_n": 1e4,
+    control_hz = 500  # the press's own rate, written into its scenario
+    cfg = {"name": f"press-{contact}", "x_d_m": 0.42, "duration_s": n_steps / control_hz, "control_hz": control_hz,
+           "safety_force_n": 1e4,
            "wall": {"x_e_m": 0.4, "stiffness": stiff, "contact": contact},
            "force": {"kind": "constant", "f_d_n": 50}, "motion": {"length_m": 0.0, "start_s": 0.0, "end_s": 1.0,
                                                                   "z_start_m": z_m}}

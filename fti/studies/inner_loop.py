@@ -36,6 +36,7 @@ from scipy.linalg import expm
 from baselines.impedance_filter import ImpedanceFilter
 from baselines.pure_impedance import PureImpedance, PureImpedanceGains
 from fti.plant_checks import arm_normal_mass_kg, static_press
+from fti.studies.sampled_loop import paper_dt_s
 from fti.studies.sampled_stability import arm_scenario, classify_episode
 from fti_env.ideal_plant import IdealPlant
 from fti_env.validation import ConfigError, positive
@@ -162,12 +163,13 @@ def pure_impedance_spectral_radii(gains: PureImpedanceGains, k_e_n_per_m: float,
     return rho[0], rho[1]
 
 
-def pure_impedance_model_onsets(control_hz: int = 500, lambda_kg: float | None = None) -> dict[str, float]:
+def pure_impedance_model_onsets(control_hz: int | None = None, lambda_kg: float | None = None) -> dict[str, float]:
     """The k_e (N/m) where each model's spectral radius reaches 1 for the paper's pure-impedance gains
     (bisection in log k_e on 1e3 .. 1e7; Lambda and the inner-loop gains from the env at the fig6 start)."""
     from scipy.optimize import brentq
 
     g = PureImpedance.PRESETS["paper"]
+    control_hz = round(1.0 / paper_dt_s()) if control_hz is None else control_hz
     env = _make_env(arm_scenario(1.0e4, control_hz))
     try:
         env.reset(seed=0)
@@ -184,11 +186,12 @@ def pure_impedance_model_onsets(control_hz: int = 500, lambda_kg: float | None =
     return out
 
 
-def pure_impedance_onset(k_e_values, control_hz: int = 500, duration_s: float = 2.0) -> list[dict]:
+def pure_impedance_onset(k_e_values, control_hz: int | None = None, duration_s: float = 2.0) -> list[dict]:
     """Pure impedance (the paper's Fig. 5 gains) on the arm, a fig6 press with k_e replaced: the outcome
     (stable / oscillating / diverged, :func:`fti.studies.sampled_stability.classify_episode`) and the
-    two models' spectral radii (Lambda measured at the start pose)."""
+    two models' spectral radii (Lambda measured at the start pose). ``control_hz``: the paper's by default."""
     g = PureImpedance.PRESETS["paper"]
+    control_hz = round(1.0 / paper_dt_s()) if control_hz is None else control_hz
     out = []
     env = _make_env(arm_scenario(float(k_e_values[0]), control_hz, duration_s))
     try:

@@ -164,9 +164,11 @@ def paper_gains_on_arm(control_hz_values=(500, 1000), k_e_n_per_m: float = 1.0e4
     return out
 
 
-def gains_report(gains: LeeBussGains, k_e_values=(1.0e3, 1.0e4, 1.0e5), control_hz: int = 500,
+def gains_report(gains: LeeBussGains, k_e_values=(1.0e3, 1.0e4, 1.0e5), control_hz: int | None = None,
                  duration_s: float = 2.0) -> list[dict]:
-    """For one set of gains: ideal-plant and inner-loop spectral radii and the arm's outcome per k_e."""
+    """For one set of gains: ideal-plant and inner-loop spectral radii and the arm's outcome per k_e
+    (``control_hz``: the paper's by default)."""
+    control_hz = round(1.0 / paper_dt_s()) if control_hz is None else control_hz
     recs = sweep_k_e_on_arm(gains, k_e_values, control_hz, duration_s)
     for r in recs:
         r["final_e_f_n"] = 50.0 - r["final_f_n"]  # the fig6 press: f_d = 50 N
