@@ -62,7 +62,11 @@ def cmd_plant(args) -> int:
 def cmd_bench(args) -> int:
     from fti.bench import format_report, measure
 
-    r = measure(args.scenario, n_steps=args.steps, repeats=args.repeats)
+    r = measure(args.scenario, n_steps=args.steps, repeats=args.repeats, num_envs=args.num_envs,
+                nthread=args.threads)
+    if args.json == "-":  # bare --json: the one JSON object on stdout
+        print(json.dumps(r))
+        return 0
     print(format_report(r))
     if args.json:
         Path(args.json).write_text(json.dumps(r, indent=1))
@@ -220,7 +224,11 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--scenario", default="paper/fig6")
     s.add_argument("--steps", type=int, default=2000)
     s.add_argument("--repeats", type=int, default=7)
-    s.add_argument("--json", help="also write the measurements to this JSON file")
+    s.add_argument("--json", nargs="?", const="-", metavar="PATH",
+                   help="print the measurements as one JSON object (or, with PATH, write them there too)")
+    s.add_argument("--num-envs", type=int, nargs="+", default=[1, 8, 32, 128],
+                   help="sub-env counts of the vector env to time")
+    s.add_argument("--threads", type=int, default=None, help="physics threads of the vector env [CPU count]")
     s.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("eval", help="evaluate a controller or policy on a suite; write results JSON")

@@ -80,10 +80,18 @@ def _same(i, t, obs, r, term, trunc, info, obs_v, r_v, term_v, trunc_v, info_v):
     assert not extra, f"{where}: vector info has {extra} that the single env has not"
 
 
-@pytest.mark.parametrize("scenario", [FLAT_NOISY, SWITCH], ids=["flat_noisy", "switch"])
+@pytest.mark.parametrize("scenario", [FLAT_NOISY, SWITCH, INDENT], ids=["flat_noisy", "switch", "indent"])
 def test_sub_envs_equal_single_envs_across_autoreset(scenario):
     # 300 control steps per episode: 700 steps cross two autoresets of every sub-env
     assert _run_both(scenario, 3, 700, seed=11) == (6, [])
+
+
+def test_family_draws_per_sub_env():
+    # random/train: each sub-env draws its own wall (any profile), k_e, f_d shape and sensor from seed s + i
+    n_resets, _ = _run_both("random/train", 3, 250, seed=21)
+    venv = ForceTrackingVectorEnv(3, scenario="random/train")
+    venv.reset(seed=21)
+    assert len({sc.to_config()["wall"]["x_e_m"] for sc in venv.scenarios}) == 3
 
 
 def test_sub_envs_with_different_scenarios_and_terminations():
