@@ -160,11 +160,26 @@ def test_the_gains_are_the_baselines_presets():
     assert (c.big_k_f, c.big_k_v_s) == (K0_KF, K0_KV)  # the paper's (1, 1e2, 1e3, 1e3, 26)
 
 
+class _Jump(WallProfile):
+    """A wall 3 mm nearer from s = 0.2 m on, with no ramp: x_e(s) jumps."""
+
+    kind = "jump"
+
+    def offset(self, s):
+        return -0.003 if s >= 0.2 else 0.0
+
+    def slope(self, s):
+        return 0.0
+
+    def kinks(self):
+        return (0.2,)
+
+
 def test_bad_input_is_rejected():
     with pytest.raises(ConfigError, match="law"):
         dataclasses.replace(paper_case("fig6"), law="admittance")
-    with pytest.raises(ConfigError, match="profile.kind"):
-        dataclasses.replace(paper_case("fig6"), profile=WallProfile.from_config({"kind": "step"}))
+    with pytest.raises(ConfigError, match="profile.kind"):  # a wall that jumps makes x_e(t) jump
+        dataclasses.replace(paper_case("fig6"), profile=_Jump())
     with pytest.raises(ConfigError, match="k_e"):
         dataclasses.replace(paper_case("fig6"), k_e=1.0e4)
     with pytest.raises(ConfigError, match="case"):

@@ -145,13 +145,10 @@ def _segment_index(schedule: StiffnessSchedule, t_s: float, left: bool = False) 
 
 def _break_times(case: PaperCase) -> list[float]:
     """Times where x_e(t) or k_e(t) is not smooth: switches, profile kinks reached, motion start/end."""
-    mo, p = case.motion, case.profile.params
+    mo = case.motion
     out = [t for t in case.k_e.switch_times_s if 0.0 < t < case.duration_s]
     out += [t for t in (mo.start_s, mo.end_s) if 0.0 < t < case.duration_s]
-    kinks = []
-    if case.profile.kind in ("indent", "burr"):
-        kinks = [p["center_m"] - p["half_width_m"], p["center_m"], p["center_m"] + p["half_width_m"]]
-    for s_k in kinks:
+    for s_k in case.profile.kinks():
         if 0.0 < s_k < mo.length_m:
             t_k = brentq(lambda t: mo(t)[0] - s_k, mo.start_s, mo.end_s, xtol=1e-14, rtol=4 * np.finfo(float).eps)
             if 0.0 < t_k < case.duration_s:

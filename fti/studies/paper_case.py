@@ -66,7 +66,6 @@ from fti_env.wall_stiffness import StiffnessSchedule
 
 LAWS = ("lee_buss", "pure_impedance")
 PAPER_CASES = ("fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11")
-CONTINUOUS_PROFILES = ("flat", "indent", "burr", "tilt", "sinusoid")
 _PAPER_PURE = PureImpedance.PRESETS["paper"]
 
 
@@ -105,7 +104,11 @@ class PaperCase:
             raise ConfigError(f"profile: expected a WallProfile, got {type(self.profile).__name__}")
         if not isinstance(self.motion, Motion):
             raise ConfigError(f"motion: expected a Motion, got {type(self.motion).__name__}")
-        choice("profile.kind", self.profile.kind, CONTINUOUS_PROFILES)  # 'step' would make x_e(t) jump
+        for s_k in self.profile.kinks():  # x_e(t) must be continuous (a kink is fine, a jump is not)
+            jump = self.profile.offset(s_k + 1e-12) - self.profile.offset(s_k - 1e-12)
+            if abs(jump) > 1e-9:
+                raise ConfigError(f"profile.kind: {self.profile.kind!r} jumps by {jump:g} m at s = {s_k:g} m; "
+                                  "the continuous-time model needs a continuous wall x_e(t)")
         choice("law", self.law, LAWS)
         as_float("x_d_m", self.x_d_m)
         as_float("x_e_m", self.x_e_m)
