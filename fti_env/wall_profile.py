@@ -18,7 +18,19 @@ middle of the 0.4 m move, which the motion reaches at t = 5 s.
 | burr      | height_m [0.005], center_m [0.2], half_width_m [0.1] | -height * max(0, 1 - abs(s - center)/half_width) |
 | tilt      | slope [0.05] (dx/ds, dimensionless)                  | slope * s                                  |
 | sinusoid  | amplitude_m [0.002], wavelength_m [0.1], phase_rad [0] | amplitude * sin(2 pi s / wavelength + phase) |
-| step      | height_m [0.003], position_m [0.2]                   | -height for s >= position (a step toward the tool), else 0 |
+| step      | height_m [0.003], position_m [0.2], ramp_slope [0.1] | a ramp toward the tool from position, at ramp_slope, down to -height: -height * clip((s - position) / (height / ramp_slope), 0, 1) |
+
+Bounds (each a ConfigError naming the field, the value and the bound): sizes (depth_m,
+height_m, amplitude_m) in [0, MAX_SIZE_M] = [0, 0.05] m (the wall box is 40 mm thick and the
+arm's reach along the normal a few centimetres); positions (center_m, position_m) within
+[-1, 1] m; half_width_m in (0, 1] m; wavelength_m in [MIN_WAVELENGTH_M, 10] m = [0.01, 10] m
+(at the motion's peak speed, about 0.2 m/s, and 500 Hz that is still about 20 control samples per
+wavelength); and every surface's steepest slope |dx_e/ds| at most MAX_SLOPE = 0.5 (tilt's
+slope, an indent's or burr's size / half_width, a sinusoid's 2 pi amplitude / wavelength, a
+step's ramp_slope). The step is a ramp, not a jump: a wall that moves toward the tool by its
+height within one control period cannot be followed by any controller (the arm's position loop
+lags a moving surface by v_n / K_x, pressing k_e v_n / K_x harder, and a jump has v_n = inf); at
+the default ramp_slope 0.1 a 3 mm step is 30 mm long, the slope of the paper's indent.
 
 Each kind is one class below, registered under its ``kind`` name with
 :func:`register_profile`: it owns its parameters (dataclass fields with their
@@ -41,6 +53,16 @@ import numpy as np
 from fti_env.validation import ConfigError, as_float, check_keys, choice, float_list
 
 _PROFILES: dict[str, type["WallProfile"]] = {}
+
+MAX_SIZE_M = 0.05
+MAX_POSITION_M = 1.0
+MAX_HALF_WIDTH_M = 1.0
+MIN_WAVELENGTH_M = 0.01
+MAX_WAVELENGTH_M = 10.0
+MAX_SLOPE = 0.5
+
+_SIZE = {"low": 0.0, "high": MAX_SIZE_M}
+_POSITION = {"low": -MAX_POSITION_M, "high": MAX_POSITION_M}
 
 
 def register_profile(cls: type["WallProfile"]) -> type["WallProfile"]:
@@ -102,7 +124,14 @@ class WallProfile:
         return tuple(cls._attrs())
 
     def check(self, field_name: str) -> None:
-        """Checks across parameters (none by default); raise ConfigError naming the field."""
+        """Checks across parameters: the steepest slope within MAX_SLOPE."""
+        steepest = self.max_abs_slope()
+        if steepest > MAX_SLOPE:
+            raise ConfigError(f"{field_name}: the {self.kind!r} surface's steepest slope |dx_e/ds| is "
+                              f"{steepest:g} ({self._slope_formula()}), above the bound {MAX_SLOPE:g}")
+
+    def _slope_formula(self) -> str:
+        return "slope"
 
     @property
     def params(self) -> dict[str, float]:
@@ -155,6 +184,16 @@ class WallProfile:
         """Distances s (m) where delta(s) or its slope is not smooth, in increasing order."""
         return ()
 
+    def max_abs_slope(self) -> float:
+        """max over all s of |d delta / ds|."""
+        raise NotImplementedError
+
+    def max_abs_offset_m(self, length_m: float) -> float:
+        """max over s in [0, length_m] of |delta(s)| (m). Exact for the piecewise-linear kinds
+        (the maximum is at an end or a kink); the sinusoid overrides it."""
+        points = [0.0, length_m, *(k for k in self.kinks() if 0.0 < k < length_m)]
+        return max(abs(self.offset(p)) for p in points)
+
 
 @register_profile
 @dataclass(frozen=True)
@@ -167,6 +206,9 @@ class Flat(WallProfile):
     def slope(self, s: float) -> float:
         return 0.0
 
+    def max_abs_slope(self) -> float:
+        return 0.0
+
 
 class _Triangle(WallProfile):
     """A triangular bump of signed amplitude ``_amplitude_m`` over center_m +- half_width_m
@@ -175,8 +217,8 @@ class _Triangle(WallProfile):
     center_m: float
     half_width_m: float
     LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {
-        "half_width_m": {"low": 0.0, "low_inclusive": False},
-        "depth_m": {"low": 0.0}, "height_m": {"low": 0.0},
+        "half_width_m": {"low": 0.0, "low_inclusive": False, "high": MAX_HALF_WIDTH_M},
+        "depth_m": _SIZE, "height_m": _SIZE, "center_m": _POSITION,
     }
 
     @property
@@ -194,6 +236,12 @@ class _Triangle(WallProfile):
 
     def kinks(self) -> tuple[float, ...]:
         return (self.center_m - self.half_width_m, self.center_m, self.center_m + self.half_width_m)
+
+    def max_abs_slope(self) -> float:
+        return abs(self._amplitude_m) / self.half_width_m
+
+    def _slope_formula(self) -> str:
+        return "size / half_width_m"
 
 
 @register_profile
@@ -229,7 +277,7 @@ class Tilt(WallProfile):
     since ``slope(s)`` is the method every profile has)."""
 
     kind: ClassVar[str] = "tilt"
-    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {"gradient": {"low": -0.5, "high": 0.5}}
+    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {"gradient": {"low": -MAX_SLOPE, "high": MAX_SLOPE}}
     gradient: float = dataclasses.field(default=0.05, metadata={"key": "slope"})
 
     def offset(self, s: float) -> float:
@@ -238,13 +286,16 @@ class Tilt(WallProfile):
     def slope(self, s: float) -> float:
         return self.gradient
 
+    def max_abs_slope(self) -> float:
+        return abs(self.gradient)
+
 
 @register_profile
 @dataclass(frozen=True)
 class Sinusoid(WallProfile):
     kind: ClassVar[str] = "sinusoid"
     LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {
-        "amplitude_m": {"low": 0.0}, "wavelength_m": {"low": 0.0, "low_inclusive": False}}
+        "amplitude_m": _SIZE, "wavelength_m": {"low": MIN_WAVELENGTH_M, "high": MAX_WAVELENGTH_M}}
     amplitude_m: float = 0.002
     wavelength_m: float = 0.1
     phase_rad: float = 0.0
@@ -256,22 +307,52 @@ class Sinusoid(WallProfile):
         w = self.wavelength_m
         return self.amplitude_m * 2.0 * math.pi / w * math.cos(2.0 * math.pi * s / w + self.phase_rad)
 
+    def max_abs_slope(self) -> float:
+        return 2.0 * math.pi * self.amplitude_m / self.wavelength_m
+
+    def _slope_formula(self) -> str:
+        return "2 pi amplitude_m / wavelength_m"
+
+    def max_abs_offset_m(self, length_m: float) -> float:
+        # |sin u| peaks at u = pi/2 + k pi; u runs over [phase, phase + 2 pi length / wavelength]
+        u_lo = self.phase_rad
+        u_hi = u_lo + 2.0 * math.pi * length_m / self.wavelength_m
+        first_peak = math.pi / 2 + math.ceil((u_lo - math.pi / 2) / math.pi) * math.pi
+        if first_peak <= u_hi:
+            return self.amplitude_m
+        return max(abs(self.offset(0.0)), abs(self.offset(length_m)))
+
 
 @register_profile
 @dataclass(frozen=True)
 class Step(WallProfile):
-    """A step of ``height_m`` toward the tool at ``position_m``; its slope is 0 on both sides."""
+    """A step of ``height_m`` toward the tool, a ramp from ``position_m`` at ``ramp_slope`` (see the
+    module docstring for why it is not a jump)."""
 
     kind: ClassVar[str] = "step"
-    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {"height_m": {"low": 0.0}}
+    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {
+        "height_m": _SIZE, "position_m": _POSITION,
+        "ramp_slope": {"low": 0.0, "low_inclusive": False, "high": MAX_SLOPE}}
     height_m: float = 0.003
     position_m: float = 0.2
+    ramp_slope: float = 0.1
+
+    @property
+    def ramp_length_m(self) -> float:
+        return self.height_m / self.ramp_slope
 
     def offset(self, s: float) -> float:
-        return -self.height_m if s >= self.position_m else 0.0
+        if s <= self.position_m or self.height_m == 0.0:
+            return 0.0
+        return -self.height_m * min(1.0, (s - self.position_m) / self.ramp_length_m)
 
     def slope(self, s: float) -> float:
-        return 0.0
+        if self.height_m == 0.0 or not self.position_m <= s < self.position_m + self.ramp_length_m:
+            return 0.0
+        return -self.ramp_slope
 
     def kinks(self) -> tuple[float, ...]:
-        return (self.position_m,)
+        return () if self.height_m == 0.0 else (self.position_m, self.position_m + self.ramp_length_m)
+
+    def max_abs_slope(self) -> float:
+        return 0.0 if self.height_m == 0.0 else self.ramp_slope

@@ -70,7 +70,8 @@ def test_stiffness_switch_at_5s_shows_in_info():
     ({"kind": "tilt", "slope": 0.05}, [(0.0, 0.0), (0.2, 0.01), (0.4, 0.02)]),
     ({"kind": "sinusoid", "amplitude_m": 0.002, "wavelength_m": 0.1, "phase_rad": 0.0},
      [(0.0, 0.0), (0.025, 0.002), (0.075, -0.002)]),
-    ({"kind": "step", "height_m": 0.003, "position_m": 0.2}, [(0.19, 0.0), (0.2, -0.003), (0.3, -0.003)]),
+    ({"kind": "step", "height_m": 0.003, "position_m": 0.2},  # a ramp at slope 0.1 (default) from 0.2 to 0.23
+     [(0.19, 0.0), (0.2, 0.0), (0.215, -0.0015), (0.23, -0.003), (0.3, -0.003)]),
 ])
 def test_profile_offsets(cfg, points):
     prof = WallProfile.from_config(cfg)

@@ -163,20 +163,20 @@ _INVALID = [
     (_fig6(motion={"length_m": 0.05, "start_s": 0.5, "end_s": 0.6, "z_start_m": 0.3}),
      r"motion: peak acceleration 28\.8675 m/s\^2 exceeds 10 m/s\^2"),
     (_fig6(wall=_stiff(1e4, profile={"kind": "sinusoid", "amplitude_m": 0.002, "wavelength_m": 1e-320})),
-     r"wall\.profile: the 'sinusoid' surface cannot be evaluated over the motion"),
+     r"wall\.profile\.wavelength_m: must be >= 0\.01, got 9\.99989e-321"),  # the profile's own bound
     (_fig6(wall=_stiff(1e4, profile={"kind": "sinusoid", "amplitude_m": 0.002, "wavelength_m": 1e-6})),
-     r"wall\.profile: the surface moves along the normal at up to .* m/s .*not below safety_force_n = 300 N"),
-    (_fig6(wall=_stiff(1e4, profile={"kind": "indent", "depth_m": 10.0})),
-     r"wall\.profile: the surface spans x = \[0\.4, 10\.4\] m over the motion, outside the workspace "
-     r"\[0\.25, 0\.6\] m"),
+     r"wall\.profile\.wavelength_m: must be >= 0\.01, got 1e-06"),
+    (_fig6(wall=_stiff(1e4, profile={"kind": "indent", "depth_m": 10.0})), r"wall\.profile\.depth_m: must be <= 0\.05, got 10"),
     (_fig6(wall=_stiff(1e4, profile={"kind": "burr", "height_m": 1e300})),
-     r"wall\.profile: the surface spans x = \[-1e\+300, 0\.4\] m"),
+     r"wall\.profile\.height_m: must be <= 0\.05, got 1e\+300"),
+    (_fig6(wall=_stiff(1e4, profile={"kind": "sinusoid", "amplitude_m": 0.005, "wavelength_m": 0.05})),
+     r"wall\.profile: the 'sinusoid' surface's steepest slope \|dx_e/ds\| is 0\.628319 .* above the bound 0\.5"),
     (_fig6(wall=_stiff(1e4, profile={"kind": "tilt", "slope": 0.5})),
      r"wall\.profile: the surface spans x = \[0\.4, 0\.6\d*\] m"),
     (_fig6(wall=_stiff(10.0)),
      r"wall\.stiffness\.k_e_n_per_m: pressing f_d = 50 N into k_e = 10 N/m puts the tool at x = 5\.4 m, "
      r"beyond the workspace bound 0\.6 m"),
-    (_fig6(wall=_stiff(2e5, profile={"kind": "sinusoid", "amplitude_m": 0.005, "wavelength_m": 0.05}),
+    (_fig6(wall=_stiff(2e5, profile={"kind": "sinusoid", "amplitude_m": 0.004, "wavelength_m": 0.06}),
            motion={"length_m": 0.4, "start_s": 0.5, "end_s": 2.5, "z_start_m": 0.3}),
      r"wall\.profile: the surface moves along the normal .*K_x = 60 1/s"),
     (_fig6(force={"kind": "constant", "f_d_n": 10**400}), r"force\.f_d_n: must be finite, got an integer of 401 digits"),
@@ -238,7 +238,6 @@ def test_a_ramp_at_the_switch_is_judged_by_f_d_before_the_switch():
     assert _load(cfg).force.max_n() == 100.0
 
 
-@pytest.mark.xfail(strict=True, raises=ConfigError, reason="the families draw zero-width steps (until the ramped step)")
 def test_shipped_presets_and_family_draws_are_feasible():
     """Every preset is feasible (they are the paper's); 50 draws of each family are too."""
     for name in available_scenarios():
@@ -249,12 +248,7 @@ def test_shipped_presets_and_family_draws_are_feasible():
                 feasibility.check_feasible(src.sample(rng))
 
 
-_STEP_SUITES = pytest.mark.xfail(strict=True, raises=ConfigError,
-                                 reason="v1 suites hold zero-width step profiles (until the ramped step and v2 suites)")
-
-
-@pytest.mark.parametrize("suite", ["paper", pytest.param("dev", marks=_STEP_SUITES),
-                                   pytest.param("test", marks=_STEP_SUITES)])
+@pytest.mark.parametrize("suite", ["paper", "dev", "test"])
 def test_shipped_suites_are_feasible(suite):
     cfg = yaml.safe_load(config_path("suites", f"{suite}.yaml").read_text())
     for entry in cfg["scenarios"]:

@@ -209,3 +209,47 @@ def test_applied_force_follows_the_true_wall_every_substep_and_is_the_reported_o
         i = int(np.searchsorted(rows[:, 0], t_sw))
         assert rows[i, 0] > t_sw > rows[i - 1, 0]
         assert rows[i - 1, 3] > 1.8 * rows[i, 3]
+
+
+@pytest.mark.parametrize("cfg, match", [
+    ({"kind": "sinusoid", "wavelength_m": 1e-6}, r"wall\.profile\.wavelength_m: must be >= 0\.01, got 1e-06"),
+    ({"kind": "sinusoid", "amplitude_m": 0.01, "wavelength_m": 0.1},
+     r"wall\.profile: the 'sinusoid' surface's steepest slope \|dx_e/ds\| is 0\.628319 .*bound 0\.5"),
+    ({"kind": "indent", "depth_m": 10.0}, r"wall\.profile\.depth_m: must be <= 0\.05, got 10"),
+    ({"kind": "indent", "depth_m": 0.04, "half_width_m": 0.05}, r"steepest slope \|dx_e/ds\| is 0\.8 .*bound 0\.5"),
+    ({"kind": "burr", "center_m": 5.0}, r"wall\.profile\.center_m: must be <= 1, got 5"),
+    ({"kind": "step", "height_m": 1e300}, r"wall\.profile\.height_m: must be <= 0\.05, got 1e\+300"),
+    ({"kind": "step", "ramp_slope": 0.0}, r"wall\.profile\.ramp_slope: must be > 0, got 0"),
+    ({"kind": "step", "ramp_slope": 2.0}, r"wall\.profile\.ramp_slope: must be <= 0\.5, got 2"),
+    ({"kind": "tilt", "slope": 0.6}, r"wall\.profile\.slope: must be <= 0\.5, got 0\.6"),
+])
+def test_profile_sizes_are_bounded(cfg, match):
+    with pytest.raises(ConfigError, match=match):
+        WallProfile.from_config(cfg)
+
+
+def test_step_is_a_ramp_of_bounded_slope():
+    p = WallProfile.from_config({"kind": "step", "height_m": 0.004, "position_m": 0.1, "ramp_slope": 0.2})
+    # by hand: the ramp runs from s = 0.1 to 0.1 + 0.004 / 0.2 = 0.12, falling 0.2 m per m
+    for s, delta in [(0.0, 0.0), (0.1, 0.0), (0.11, -0.002), (0.12, -0.004), (0.3, -0.004)]:
+        assert p.offset(s) == pytest.approx(delta, abs=1e-15)
+    assert p.slope(0.105) == -0.2 and p.slope(0.125) == 0.0 and p.slope(0.09) == 0.0
+    assert p.kinks() == pytest.approx((0.1, 0.12))
+    assert WallProfile.from_config({"kind": "step"}).ramp_slope == 0.1  # the documented default
+
+
+@pytest.mark.parametrize("cfg", [
+    {"kind": "flat"}, {"kind": "indent", "center_m": 0.05}, {"kind": "burr", "center_m": 0.38, "half_width_m": 0.3},
+    {"kind": "tilt", "slope": -0.3}, {"kind": "sinusoid", "wavelength_m": 0.9, "phase_rad": 0.4},
+    {"kind": "sinusoid", "amplitude_m": 0.003, "wavelength_m": 0.05, "phase_rad": -2.0},
+    {"kind": "step", "position_m": 0.39}, {"kind": "step", "height_m": 0.0},
+])
+def test_max_slope_and_offset_against_a_dense_sweep(cfg):
+    p = WallProfile.from_config(cfg)
+    s = np.linspace(0.0, 0.4, 400001)  # 1 um apart
+    offsets = np.array([p.offset(x) for x in s])
+    assert p.max_abs_offset_m(0.4) == pytest.approx(np.max(np.abs(offsets)), abs=1e-9)
+    numeric = np.abs(np.diff(offsets)) / np.diff(s)
+    assert p.max_abs_slope() >= np.max(numeric) - 1e-6
+    if cfg["kind"] not in ("flat",) and np.max(numeric) > 0:  # and it is attained on [0, 0.4] here
+        assert p.max_abs_slope() == pytest.approx(np.max(numeric), rel=1e-4)
