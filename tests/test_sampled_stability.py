@@ -138,7 +138,27 @@ def test_paper_gains_unstable_at_500_hz_and_1_khz():
         for disc in ("zoh", "euler"):
             assert spectral_radius(paper.replace(discretization=disc), K_E, dt) > 1e4
         assert steps_to_exceed(paper, K_E, dt, force_limit_n=300.0) == 1  # "diverges in one step"
-    assert spectral_radius(paper, K_E, 0.002) == pytest.approx(1.323e5, rel=1e-3)
+    # against the loop's 3x3 matrix built here from its definition (expm filter, the env's filtered derivative)
+    for disc_dt in (0.002, 0.001):
+        assert spectral_radius(paper, K_E, disc_dt) == pytest.approx(_independent_radius(paper, K_E, disc_dt), rel=1e-9)
+
+
+def _independent_radius(g, k_e, t, cutoff_hz=50.0):
+    """max |eig| of s_n+1 = M s_n, s = (x_dc, x_dc', d) deviations, from the recursions of the module docstring:
+    w = -(1 + k0 k_f) k_e x - k0 k_v d; [x, v]+ = Phi [x, v] + Gamma w; d+ = (1 - a) d + (a/T)(e+ - e),
+    e = k_e x (deviation of e_f = f_d - k_e (x_d - x_dc - x_e)), a = 1 - exp(-2 pi f_c T)."""
+    phi, gam = _expm_filter(g.m_kg, g.b_n_s_per_m, t)
+    a = 1.0 - math.exp(-2.0 * math.pi * cutoff_hz * t)
+    w = np.array([-(1.0 + g.k0_n_per_m * g.k_f) * k_e, 0.0, -g.k0_n_per_m * g.k_v_s])
+    xv = np.hstack([phi, np.zeros((2, 1))]) + np.outer(gam, w)  # rows of x+ and v+ in terms of (x, v, d)
+    d_row = (1.0 - a) * np.array([0.0, 0.0, 1.0]) + (a / t) * k_e * (xv[0] - np.array([1.0, 0.0, 0.0]))
+    return float(np.max(np.abs(np.linalg.eigvals(np.vstack([xv, d_row])))))
+
+
+@pytest.mark.parametrize("b, k0kf, k_v_s", [(100.0, 5.0, 0.0), (3.0e4, 2000.0, 1e-3), (100.0, 3.0, 2.0e-5)])
+def test_closed_loop_matrix_radius_against_an_independent_build(b, k0kf, k_v_s):
+    g = _gains(k0kf, b=b, k_v_s=k_v_s)
+    assert spectral_radius(g, K_E, T) == pytest.approx(_independent_radius(g, K_E, T), rel=1e-9)
 
 
 @pytest.mark.parametrize("disc,k0kf,k_v_s", [("zoh", 5.0, 0.0), ("euler", 60.0, 0.0), ("zoh", 3.0, 2.0e-5)])
@@ -223,6 +243,12 @@ def test_sweep_records():
     assert [r["k_e_n_per_m"] for r in recs] == [1.0e3, 1.0e5]
     assert all(r["outcome"] == "stable" and r["predicted_stable_ideal"] and r["predicted_stable_inner"]
                for r in recs)
-    assert recs[0]["lambda_kg"] == pytest.approx(4.76, rel=0.02)
+    # Lambda against fti_env.feasibility's inverse mass J_p M^-1 J_p^T at the start pose (its own MjData)
+    from fti_env.arm import load_model, solve_start_pose
+    from fti_env.feasibility import tool_inverse_mass
+
+    model = load_model()
+    q0 = solve_start_pose(model, np.array([0.4, 0.0, 0.3]))  # fig6's start: x_e = 0.4 m, z_start = 0.3 m
+    assert recs[0]["lambda_kg"] == pytest.approx(1.0 / tool_inverse_mass(model, q0)[0, 0], rel=1e-6)
     with pytest.raises(ConfigError, match="gains"):
         spectral_radius({"k_f": 1.0}, K_E, T)
