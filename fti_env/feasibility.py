@@ -52,16 +52,18 @@ error names the field, its value and the bound. The rules:
    never ends) and ``physics_hz <= MAX_PHYSICS_HZ`` (100 kHz: 6e6 MuJoCo steps
    per 60 s episode, about 20 s of compute; 50 times the default).
 7. **The wall inside the workspace**: over the motion (``s`` in
-   ``[0, motion.length_m]``) the surface ``x_e(s)``, the start ``x_e(0) - gap_m`` and
-   the pressed position ``x_e(s) + max f_d / min k_e`` stay inside
-   :data:`WORKSPACE_X_M`, where the arm reaches with the tool along the normal.
+   ``[0, motion.length_m]``) the surface ``x_e -+ max |delta(s)|``
+   (``profile.max_abs_offset_m``), the start ``x_e(0) - gap_m`` and the pressed
+   position ``x_e + max |delta| + max f_d / min k_e`` stay inside
+   :data:`WORKSPACE_X_M`, where the arm reaches with the tool along the normal (the
+   profile's own size bounds are in :mod:`fti_env.wall_profile`).
 8. **A wall the arm can follow.** The surface moves along the normal at
    ``v_n = |x_e'(s)| ds/dt``; the arm's inner loop is a first-order position loop
    of gain ``K_x`` (:class:`fti_env.arm.InnerLoop`), so a command that follows the
    surface as the tool reaches it lags by ``v_n / K_x`` and presses
    ``k_e v_n / K_x`` harder: ``max k_e * max |x_e'| * max ds/dt / K_x + max f_d <
-   safety_force_n``. A discontinuous surface (a step of zero width) moves
-   infinitely fast and never passes. The motion itself stays within
+   safety_force_n``, ``max |x_e'|`` from ``profile.max_abs_slope()`` (a step is a ramp
+   of finite slope, :mod:`fti_env.wall_profile`). The motion itself stays within
    :data:`MAX_TOOL_SPEED_M_S` (1 m/s, five times the shipped families' 0.21 m/s) and
    :data:`MAX_TOOL_ACCELERATION_M_S2` (10 m/s^2: the tool's 3-12 kg effective mass
    then costs at most about 120 N of inertia, under half the arm's press budget);
@@ -98,7 +100,6 @@ WORKSPACE_X_M = (0.25, 0.6)
 WORKSPACE_Z_M = (0.25, 0.75)
 _GRID_X = np.linspace(*WORKSPACE_X_M, 8)
 _GRID_Z = np.linspace(*WORKSPACE_Z_M, 6)
-_SURFACE_SAMPLES = 401
 
 
 # ---------------------------------------------------------------------- physics of rule 1
@@ -180,31 +181,6 @@ def inner_loop_gain_per_s() -> float:
     return float(InnerLoop(load_model()).k_x)
 
 
-# ---------------------------------------------------------------------- the surface
-def surface_extent(sc: "Scenario") -> tuple[float, float, float]:
-    """(min delta, max delta, max |slope|) of the wall profile over s in [0, motion.length_m];
-    ``inf`` slope where the surface is discontinuous (a zero-width step)."""
-    prof = sc.wall.profile
-    length = sc.motion.length_m
-    s = np.linspace(0.0, length, _SURFACE_SAMPLES)
-    kinks = [k for k in prof.kinks() if 0.0 <= k <= length]
-    s = np.unique(np.concatenate([s, kinks]))
-    try:
-        offsets = np.array([prof.offset(v) for v in s])
-        slopes = np.array([abs(prof.slope(v)) for v in s])
-    except (ArithmeticError, ValueError) as exc:  # e.g. sin(inf) of a wavelength of 1e-320 m
-        raise ConfigError(f"wall.profile: the {prof.kind!r} surface cannot be evaluated over the motion "
-                          f"({exc}): {prof.to_config()}") from None
-    max_slope = float(np.max(slopes))
-    for k in kinks:  # a jump far larger than the sampled slopes allow over eps is a discontinuity
-        eps = 1e-9
-        if k - eps >= 0.0 and abs(prof.offset(k) - prof.offset(k - eps)) > 10.0 * max_slope * eps + 1e-12:
-            max_slope = math.inf
-    if not (np.all(np.isfinite(offsets)) and np.all(np.isfinite(slopes))):
-        max_slope = math.inf
-    return float(np.min(offsets)), float(np.max(offsets)), max_slope
-
-
 # ---------------------------------------------------------------------- the validator
 def check_feasible(sc: "Scenario") -> None:
     """Raise :class:`ConfigError` for the first rule of the module docstring that ``sc`` breaks."""
@@ -263,12 +239,13 @@ def check_feasible(sc: "Scenario") -> None:
                           f"(use 0 for no quantisation)")
 
     # 7. workspace
-    d_lo, d_hi, max_slope = surface_extent(sc)
+    prof = sc.wall.profile
+    size, max_slope = prof.max_abs_offset_m(sc.motion.length_m), prof.max_abs_slope()
     lo, hi = WORKSPACE_X_M
-    x_lo, x_hi = sc.wall.x_e_m + d_lo, sc.wall.x_e_m + d_hi
+    x_lo, x_hi = sc.wall.x_e_m - size, sc.wall.x_e_m + size
     if not (lo <= x_lo and x_hi <= hi):
-        raise ConfigError(f"wall.profile: the surface spans x = [{x_lo:g}, {x_hi:g}] m over the motion, outside "
-                          f"the workspace [{lo:g}, {hi:g}] m")
+        raise ConfigError(f"wall.profile: the surface spans up to x = [{x_lo:g}, {x_hi:g}] m over the motion "
+                          f"(x_e_m {sc.wall.x_e_m:g} -+ {size:g}), outside the workspace [{lo:g}, {hi:g}] m")
     x_start = sc.wall.surface_m(0.0) - sc.gap_m
     if x_start < lo:
         raise ConfigError(f"initial.gap_m: the start x_e(0) - gap_m = {x_start:g} m is outside the workspace "
@@ -286,9 +263,6 @@ def check_feasible(sc: "Scenario") -> None:
                           f"{MAX_TOOL_SPEED_M_S:g} m/s")
     if not a_s <= MAX_TOOL_ACCELERATION_M_S2:
         raise ConfigError(f"motion: peak acceleration {a_s:g} m/s^2 exceeds {MAX_TOOL_ACCELERATION_M_S2:g} m/s^2")
-    if math.isinf(max_slope):
-        raise ConfigError(f"wall.profile: the {sc.wall.profile.kind!r} surface is discontinuous over the motion "
-                          f"(it moves the wall by a finite height in zero time), which no arm can follow")
     v_n = max_slope * sc.motion.peak_speed_m_s()
     f_lag = k_max * v_n / inner_loop_gain_per_s()
     if f_lag + f_max >= safety:

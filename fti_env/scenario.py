@@ -24,7 +24,7 @@ Scenario keys (SI units; defaults in brackets):
 Beyond each key's own bounds, a scenario must be physically feasible
 (:func:`fti_env.feasibility.check_feasible`: k_e against the physics rate, f_d against
 the safety limit and the arm's strength, the surface inside the workspace and slow
-enough to follow, ...).
+enough to follow, ...); :meth:`Scenario.from_config` checks it.
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ from typing import Any
 
 from fti_env.contact import CONTACT_MODELS
 from fti_env.desired_force import DesiredForce
-from fti_env.feasibility import MAX_DURATION_S, MAX_PHYSICS_HZ
+from fti_env.feasibility import MAX_DURATION_S, MAX_PHYSICS_HZ, check_feasible
 from fti_env.force_sensor import SensorModel
 from fti_env.motion import Motion
 from fti_env.validation import ConfigError, as_float, as_int, check_keys, choice, positive
@@ -130,7 +130,7 @@ class Scenario:
         if abs(duration * control_hz - round(duration * control_hz)) > 1e-9:
             raise ConfigError(f"duration_s: must be a whole number of control periods (1/{control_hz} s), got {duration}")
         motion = Motion.from_config(cfg.get("motion"))
-        return cls(
+        scenario = cls(
             name=str(cfg.get("name", source)),
             description=str(cfg.get("description", "")),
             wall=wall,
@@ -146,6 +146,8 @@ class Scenario:
             safety_force_n=positive("safety_force_n", cfg.get("safety_force_n", 300.0)),
             contact_loss_limit_s=positive("contact_loss_limit_s", cfg.get("contact_loss_limit_s", 1.0)),
         )
+        check_feasible(scenario)
+        return scenario
 
     def to_config(self) -> dict:
         """The scenario as a plain dict that :meth:`from_config` reads back to an equal scenario."""

@@ -85,12 +85,8 @@ def test_stiffness_bound_is_the_rule_at_the_worst_pose():
 
 
 def _load(cfg):
-    """Load and check feasibility (Scenario.from_config runs check_feasible itself once wired; the
-    explicit call keeps this file meaningful either way)."""
-    sc = load_scenario(cfg)
-    if isinstance(sc, Scenario):
-        feasibility.check_feasible(sc)
-    return sc
+    """Load through the catalogue: Scenario.from_config runs check_feasible."""
+    return load_scenario(cfg)
 
 
 def _fig6(**changes):
@@ -171,8 +167,9 @@ _INVALID = [
      r"wall\.profile\.height_m: must be <= 0\.05, got 1e\+300"),
     (_fig6(wall=_stiff(1e4, profile={"kind": "sinusoid", "amplitude_m": 0.005, "wavelength_m": 0.05})),
      r"wall\.profile: the 'sinusoid' surface's steepest slope \|dx_e/ds\| is 0\.628319 .* above the bound 0\.5"),
-    (_fig6(wall=_stiff(1e4, profile={"kind": "tilt", "slope": 0.5})),
-     r"wall\.profile: the surface spans x = \[0\.4, 0\.6\d*\] m"),
+    (_fig6(wall={**_stiff(1e4, profile={"kind": "tilt", "slope": 0.5}), "x_e_m": 0.45}),
+     r"wall\.profile: the surface spans up to x = \[0\.25, 0\.65\] m over the motion \(x_e_m 0\.45 -\+ 0\.2\), "
+     r"outside the workspace \[0\.25, 0\.6\] m"),
     (_fig6(wall=_stiff(10.0)),
      r"wall\.stiffness\.k_e_n_per_m: pressing f_d = 50 N into k_e = 10 N/m puts the tool at x = 5\.4 m, "
      r"beyond the workspace bound 0\.6 m"),
@@ -222,7 +219,6 @@ def test_arm_press_limit_by_finite_difference():
         assert (ratio <= 1.0 + 1e-9) == inside, ratio
 
 
-@pytest.mark.xfail(strict=True, reason="Scenario.from_config runs check_feasible once the ramped step lands")
 def test_errors_name_the_source(tmp_path):
     path = tmp_path / "hot.yaml"
     path.write_text(yaml.safe_dump(_fig6(force={"kind": "constant", "f_d_n": 400.0})))
@@ -245,7 +241,7 @@ def test_shipped_presets_and_family_draws_are_feasible():
         if isinstance(src, ScenarioFamily):
             rng = np.random.default_rng(0)
             for _ in range(50):
-                feasibility.check_feasible(src.sample(rng))
+                assert isinstance(src.sample(rng), Scenario)  # sample() loads through from_config
 
 
 @pytest.mark.parametrize("suite", ["paper", "dev", "test"])
