@@ -27,7 +27,7 @@ that talks to MuJoCo) without touching the rest:
 
 ``CpuPhysics`` reads back, after each step, the position- and velocity-stage
 fields the inner loop needs: ``site_xpos``, ``site_xmat``, ``M`` (CSR inertia),
-``qfrc_bias``, ``cvel``, ``subtree_com``, ``nl``, and the site Jacobian. A GPU
+``qfrc_bias``, ``cvel``, ``subtree_com``, ``cdof`` (for the site Jacobian), ``nl``. A GPU
 backend provides the same names with the same shapes; its numbers would differ
 from MuJoCo C's in the last bits, so the bit-for-bit test would become a tolerance.
 """
@@ -48,6 +48,7 @@ NONE = int(mujoco.mjtStage.mjSTAGE_NONE)
 
 
 class CpuPhysics:
+    PERSISTENT = True
     """N simulations of the arm on MuJoCo's CPU batch engine, one persistent MjData each.
 
     ``ids`` arguments are sorted int arrays of sub-envs, or None for all.
@@ -62,7 +63,7 @@ class CpuPhysics:
         self.body = int(model.site_bodyid[self.site])
         self.root = int(model.body_rootid[self.body])
         self.act = model.actuator("wall_spring").id
-        b = self.batch = mujoco.batch.Batch(model, num_envs, nthread=nthread, persistent=True)
+        b = self.batch = mujoco.batch.Batch(model, num_envs, nthread=nthread, persistent=self.PERSISTENT)
         self.state = b.state
         self.qpos, self.qvel, self.ctrl, self.time = b.bind("qpos"), b.bind("qvel"), b.bind("ctrl"), b.bind("time")
         self.site_xpos = b.bind("site_xpos")
@@ -71,6 +72,8 @@ class CpuPhysics:
         self.qfrc_bias = b.bind("qfrc_bias")
         self.cvel = b.bind("cvel")
         self.subtree_com = b.bind("subtree_com")
+        self.cdof = b.bind("cdof")
+        self._jac = mjb.SiteJacobian(model, self.site)
         self.nl = b.bind("nl")
         self._gear = b.expand("actuator_gear")
         self._bias = b.expand("actuator_biasprm")
@@ -101,7 +104,7 @@ class CpuPhysics:
     def site_jacobian(self, ids) -> tuple[np.ndarray, np.ndarray]:
         """``mj_jacSite`` of the tool tip: (n, 3, nv) translational and rotational Jacobians."""
         idx = slice(None) if ids is None else ids
-        return self.batch.jac(self.body, self.site_xpos[idx, self.site], ids)
+        return self._jac(self.cdof[idx], self.subtree_com[idx], self.site_xpos[idx, self.site])
 
 
 class BatchedInnerLoop:

@@ -128,30 +128,59 @@ def dot(a: np.ndarray, b: np.ndarray, n: int) -> np.ndarray:
     return res
 
 
+def _dot_rows(xs: list, ys: list) -> np.ndarray:
+    """:func:`dot` over lists of (n,) vectors (the k-th entries of every pair), in mju_dot's order."""
+    n = len(xs)
+    i = 0
+    if n >= 4:
+        s = [xs[k] * ys[k] for k in range(4)]
+        i = 4
+        while i <= n - 4:
+            for k in range(4):
+                s[k] = s[k] + xs[i + k] * ys[i + k]
+            i += 4
+        res = (s[0] + s[2]) + (s[1] + s[3])
+    else:
+        res = 0.0
+    r = n - i
+    if r == 3:
+        res = res + (xs[i] * ys[i] + xs[i + 1] * ys[i + 1] + xs[i + 2] * ys[i + 2])
+    elif r == 2:
+        res = res + (xs[i] * ys[i] + xs[i + 1] * ys[i + 1])
+    elif r == 1:
+        res = res + xs[i] * ys[i]
+    return res
+
+
 def chol_solve(a: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """``mju_cholFactor(a, 0)`` then ``mju_cholSolve``: solve (n, k, k) SPD systems; ``a`` is overwritten."""
+    """``mju_cholFactor(a, 0)`` then ``mju_cholSolve``: solve (n, k, k) SPD systems for (n, k) right-hand sides.
+
+    Each matrix entry is one contiguous (n,) vector (structure of arrays), so every step of the
+    factorisation is one short numpy operation across the batch."""
     k = a.shape[-1]
+    el = a.transpose(1, 2, 0).copy()  # el[i, j] = a[:, i, j]
+    L = [[None] * k for _ in range(k)]
     for j in range(k):
-        t = a[:, j, j] - dot(a[:, j, :j], a[:, j, :j], j) if j else a[:, j, j].copy()
+        t = el[j, j] - _dot_rows(L[j][:j], L[j][:j]) if j else el[j, j]
         bad = t < 0.0
-        if bad.any():  # rank-deficient: MuJoCo clamps to mindiag (0) and clears the column
-            t[bad] = 0.0
-        a[:, j, j] = np.sqrt(t)
-        if j + 1 < k:
-            inv = 1 / a[:, j, j]
-            a[:, j + 1:, j] = (a[:, j + 1:, j] - dot(a[:, j + 1:, :j], a[:, None, j, :j], j)) * inv[:, None]
-            if bad.any():
-                a[bad, j + 1:, j] = 0.0
-    y = rhs.copy()
+        deficient = bad.any()
+        if deficient:  # MuJoCo clamps to mindiag (0) and clears the column
+            t = np.where(bad, 0.0, t)
+        L[j][j] = np.sqrt(t)
+        inv = 1 / L[j][j]
+        for i in range(j + 1, k):
+            col = (el[i, j] - _dot_rows(L[i][:j], L[j][:j])) * inv
+            L[i][j] = np.where(bad, 0.0, col) if deficient else col
+    y = list(rhs.T.copy())
     for i in range(k):  # forward: L y = rhs
         if i:
-            y[:, i] = y[:, i] - dot(a[:, i, :i], y[:, :i], i)
-        y[:, i] = y[:, i] / a[:, i, i]
+            y[i] = y[i] - _dot_rows(L[i][:i], y[:i])
+        y[i] = y[i] / L[i][i]
     for i in range(k - 1, -1, -1):  # backward: L' x = y, column by column
-        y[:, i] = y[:, i] / a[:, i, i]
-        if i:
-            y[:, :i] = y[:, :i] - a[:, i, :i] * y[:, i, None]
-    return y
+        y[i] = y[i] / L[i][i]
+        for j in range(i):
+            y[j] = y[j] - L[i][j] * y[i]
+    return np.stack(y, axis=1)
 
 
 class MassMatrix:
@@ -168,14 +197,46 @@ class MassMatrix:
 
     def mul(self, M: np.ndarray, vec: np.ndarray) -> np.ndarray:
         """(n, nM) matrices times (n, nv) vectors, in mj_mulM's order."""
-        res = np.empty_like(vec)
-        for i, (diag, _) in enumerate(self.rows):
-            res[:, i] = M[:, diag] * vec[:, i]
+        m, v = M.T.copy(), vec.T.copy()  # one contiguous (n,) vector per entry
+        res = [m[diag] * v[i] for i, (diag, _) in enumerate(self.rows)]
         for i, (_, off) in enumerate(self.rows):
             for adr, j in off:
-                res[:, i] = res[:, i] + M[:, adr] * vec[:, j]
-                res[:, j] = res[:, j] + M[:, adr] * vec[:, i]
-        return res
+                res[i] = res[i] + m[adr] * v[j]
+                res[j] = res[j] + m[adr] * v[i]
+        return np.stack(res, axis=1)
+
+
+class SiteJacobian:
+    """``mj_jacSite`` of one site for many datas of one model, from their ``cdof`` and ``subtree_com``."""
+
+    def __init__(self, model: mujoco.MjModel, site: int):
+        body = int(model.site_bodyid[site])
+        self.root = int(model.body_rootid[body])
+        while body and not model.body_dofnum[body]:
+            body = int(model.body_parentid[body])
+        chain = []
+        i = int(model.body_dofadr[body] + model.body_dofnum[body] - 1) if body else -1
+        while i >= 0:
+            chain.append(i)
+            i = int(model.dof_parentid[i])
+        self.chain = np.array(sorted(chain), dtype=int)
+        self.nv = model.nv
+
+    def __call__(self, cdof: np.ndarray, subtree_com: np.ndarray, point: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(n, 3, nv) translational and rotational Jacobians at ``point`` (n, 3); ``cdof`` (n, nv, 6)."""
+        n = point.shape[0]
+        offset = point - subtree_com[:, self.root]
+        c = cdof[:, self.chain]  # (n, k, 6)
+        o = offset[:, None, :]
+        # mju_cross(tmp, cdof_rot, offset), then cdof_lin + tmp
+        tmp = np.stack([c[:, :, 1] * o[:, :, 2] - c[:, :, 2] * o[:, :, 1],
+                        c[:, :, 2] * o[:, :, 0] - c[:, :, 0] * o[:, :, 2],
+                        c[:, :, 0] * o[:, :, 1] - c[:, :, 1] * o[:, :, 0]], axis=1)  # (n, 3, k)
+        jacp = np.zeros((n, 3, self.nv))
+        jacr = np.zeros((n, 3, self.nv))
+        jacp[:, :, self.chain] = c[:, :, 3:].transpose(0, 2, 1) + tmp
+        jacr[:, :, self.chain] = c[:, :, :3].transpose(0, 2, 1)
+        return jacp, jacr
 
 
 def object_velocity(cvel: np.ndarray, point: np.ndarray, com: np.ndarray) -> np.ndarray:

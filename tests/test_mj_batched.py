@@ -74,6 +74,8 @@ def test_mass_matrix_and_object_velocity_match_mujoco():
     site = m.site("tool_tip").id
     body = m.site_bodyid[site]
     mm = mb.MassMatrix(m)
+    jac = mb.SiteJacobian(m, site)
+    cdofs, ref_jac = [], []
     n = 300
     Ms, vecs, ref_mul, cvel, pts, com, ref_vel = [], RNG.normal(size=(n, 7)), np.zeros((n, 7)), [], [], [], []
     for i in range(n):
@@ -86,7 +88,13 @@ def test_mass_matrix_and_object_velocity_match_mujoco():
         mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_SITE, site, v, 0)
         ref_vel.append(v)
         cvel.append(d.cvel[body].copy())
+        jp, jr = np.zeros((3, 7)), np.zeros((3, 7))
+        mujoco.mj_jacSite(m, d, jp, jr, site)
+        ref_jac.append((jp, jr))
+        cdofs.append((d.cdof.copy(), d.subtree_com.copy()))
         pts.append(d.site_xpos[site].copy())
         com.append(d.subtree_com[m.body_rootid[body]].copy())
     assert np.array_equal(mm.mul(np.array(Ms), vecs), ref_mul)
+    jp, jr = jac(np.array([c for c, _ in cdofs]), np.array([s for _, s in cdofs]), np.array(pts))
+    assert np.array_equal(jp, np.array([p for p, _ in ref_jac])) and np.array_equal(jr, np.array([r for _, r in ref_jac]))
     assert np.array_equal(mb.object_velocity(np.array(cvel), np.array(pts), np.array(com)), np.array(ref_vel))
