@@ -7,6 +7,7 @@ import math
 
 import gymnasium as gym
 import numpy as np
+import pytest
 import yaml
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
@@ -35,6 +36,8 @@ _profiles = st.one_of(
     st.builds(lambda s: {"kind": "tilt", "slope": s}, _u(-0.1, 0.1)),
     st.builds(lambda a, w, p: {"kind": "sinusoid", "amplitude_m": a, "wavelength_m": w, "phase_rad": p},
               _u(0.0, 0.003), _u(0.05, 0.3), _u(0.0, 6.3)),
+    st.builds(lambda h, p, r: {"kind": "step", "height_m": h, "position_m": p, "ramp_slope": r},
+              _u(0.0, 0.005), _u(0.0, 0.4), _u(0.01, 0.5)),
 )
 
 
@@ -182,3 +185,20 @@ def test_random_actions_keep_observations_and_rewards_finite(cfg, actions, seed)
         if terminated or truncated:
             break
     env.close()
+
+
+@pytest.mark.parametrize("family", ["random/train", pytest.param("random/test", marks=pytest.mark.xfail(
+    strict=True, reason="draw 112: f_d 88 N into k_e 423 N/m leaves the workspace; ScenarioFamily.sample to redraw"))])
+def test_family_draws_always_load(family):
+    """A family draw is a feasible scenario, never a ConfigError raised inside env.reset: 2000 draws."""
+    from fti_env.scenario_catalog import load_scenario
+
+    fam = load_scenario(family)
+    rng = np.random.default_rng(1)
+    failures = []
+    for i in range(2000):
+        try:
+            fam.sample(rng)
+        except ConfigError as exc:
+            failures.append((i, str(exc)))
+    assert not failures, failures[:3]
