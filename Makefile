@@ -5,7 +5,7 @@ FTI    := $(VENV)/bin/fti
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= egl
 
-.PHONY: demo test test-slow check-wheel bench leaderboard tune paper stability pretrained clean
+.PHONY: demo test test-slow check-wheel bench leaderboard tune paper stability inner-loop pretrained clean
 
 $(STAMP): pyproject.toml
 	python3 -m venv $(VENV)
@@ -60,6 +60,9 @@ paper: $(STAMP)     ## continuous-time reproduction of the paper's numbers and f
 
 stability: $(STAMP) ## sampled-loop stability limit and the k_e sweep on the arm
 	$(PY) -m fti.studies.sampled_stability
+
+inner-loop: $(STAMP) ## the inner loop's stiffness, bandwidth, chatter onset and error share (docs/inner_loop.md)
+	$(PY) -m fti.studies.inner_loop
 
 clean:
 	rm -rf runs .pytest_cache .build
