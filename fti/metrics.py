@@ -43,11 +43,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from fti_env.safety import SAFETY_FACTOR
+
 METRICS_VERSION = "2"
 TRANSIENT_S = 1.0
 BAND_FRACTION = 0.02
 BAND_MIN_N = 0.5
-SAFETY_FACTOR = 1.5
 METRIC_NAMES = ("force_rmse", "tracking_error", "peak_force", "overshoot", "settling_time",
                 "contact_loss_fraction", "position_rmse", "safety_events", "failed")
 

@@ -35,7 +35,9 @@ from fti_env.config_files import config_path, read_yaml
 from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
 from fti_env.scenario_family import ScenarioFamily
+from fti_env.desired_force import FORCE_KINDS
 from fti_env.validation import ConfigError, as_int, check_keys
+from fti_env.wall_profile import profile_kinds
 
 SUITE_DIR = config_path("suites")
 
@@ -108,7 +110,7 @@ def load_suite(spec: str | Path) -> Suite:
 def _covers(scenarios: list[Scenario]) -> bool:
     profiles = {s.wall.profile.kind for s in scenarios}
     kinds = {s.force.kind for s in scenarios}
-    return (len(profiles) == 6 and len(kinds) == 4 and any(s.wall.stiffness.switch_times_s for s in scenarios)
+    return (len(profiles) == len(profile_kinds()) and len(kinds) == len(FORCE_KINDS) and any(s.wall.stiffness.switch_times_s for s in scenarios)
             and any(not s.sensor.is_ideal for s in scenarios) and any(s.sensor.is_ideal for s in scenarios))
 
 

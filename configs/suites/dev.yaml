@@ -1,7 +1,8 @@
 name: dev
-version: 1
-description: '36 draws from random/train (the training family), 2 seeds: for model selection and monitoring'
-generated_by: fti suite build dev --family random/train --n 36 --seed 1000 --seeds 0 1 --version 1
+version: 2
+description: '36 draws from random/train (the training family), env seeds 0 1 (a scenario without sensor noise runs once):
+  for model selection and monitoring'
+generated_by: fti suite build dev --family random/train --n 36 --seed 1000 --seeds 0 1 --version 2
 seeds:
 - 0
 - 1
@@ -414,6 +415,7 @@ scenarios:
       kind: step
       height_m: 0.0015670177304573114
       position_m: 0.17257244580633085
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 1374.8922352522131
@@ -447,6 +449,7 @@ scenarios:
       kind: step
       height_m: 0.001158049027157642
       position_m: 0.11705064889324912
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 5269.749555966669
@@ -483,6 +486,7 @@ scenarios:
       kind: step
       height_m: 0.0021666309815538878
       position_m: 0.1939141390618087
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 22818.917645447473
@@ -735,6 +739,7 @@ scenarios:
       kind: step
       height_m: 0.0010859059987183188
       position_m: 0.2166460758960201
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 22658.800886751727
@@ -843,6 +848,7 @@ scenarios:
       kind: step
       height_m: 0.0020650582319075217
       position_m: 0.1261721150390367
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 92833.30899235937
@@ -910,6 +916,7 @@ scenarios:
       kind: step
       height_m: 0.0013304594347354841
       position_m: 0.15409322970212902
+      ramp_slope: 0.1
     stiffness:
       kind: piecewise
       k_e_n_per_m:

@@ -1,8 +1,8 @@
 name: test
-version: 1
-description: '36 draws from the wider random/test family (k_e 7e2..2e5 N/m, beyond training), other seeds: held out, never
-  used for tuning or training'
-generated_by: fti suite build test --family random/test --n 36 --seed 5000 --seeds 100 101 --version 1
+version: 2
+description: '36 draws from the held-out random/test family (wider than random/train on every axis: k_e 7e2..2e5 N/m, f_d,
+  wall offset, x_d depth, noise), other env seeds: never used for tuning, training or selection'
+generated_by: fti suite build test --family random/test --n 36 --seed 5000 --seeds 100 101 --version 2
 seeds:
 - 100
 - 101
@@ -265,6 +265,7 @@ scenarios:
       kind: step
       height_m: 0.0020023116778141465
       position_m: 0.14114878631927422
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 938.8842285301768
@@ -410,6 +411,7 @@ scenarios:
       kind: step
       height_m: 0.002731233522483637
       position_m: 0.22788786805170594
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 20134.03654431804
@@ -445,6 +447,7 @@ scenarios:
       kind: step
       height_m: 0.0028331915899660635
       position_m: 0.1913284528742616
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 4162.85553242622
@@ -481,6 +484,7 @@ scenarios:
       kind: step
       height_m: 0.002538141433912187
       position_m: 0.16476458180068437
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 143210.755756389
@@ -516,6 +520,7 @@ scenarios:
       kind: step
       height_m: 0.0018271983714488167
       position_m: 0.29862882987345546
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 25686.957578007426
@@ -552,6 +557,7 @@ scenarios:
       kind: step
       height_m: 0.0021089743549741573
       position_m: 0.1779035542853844
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 2385.7546686884857
@@ -733,6 +739,7 @@ scenarios:
       kind: step
       height_m: 0.001527255032964387
       position_m: 0.28661548483852983
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 8213.744974303994
@@ -1127,6 +1134,7 @@ scenarios:
       kind: step
       height_m: 0.0026875329672188834
       position_m: 0.28086960119238374
+      ramp_slope: 0.1
     stiffness:
       kind: piecewise
       k_e_n_per_m:
@@ -1198,6 +1206,7 @@ scenarios:
       kind: step
       height_m: 0.0011853175844597642
       position_m: 0.2897433559600414
+      ramp_slope: 0.1
     stiffness:
       kind: constant
       k_e_n_per_m: 37588.37105636975
