@@ -14,14 +14,40 @@ Inner loop (once per control step, torques held over the physics substeps):
 
 The loop knows nothing of the wall: contact forces act on it as a disturbance,
 which is why ``x`` differs from ``x_c`` in contact by about f / (Lambda K_v K_x).
+
+The gains are plant parameters (:class:`InnerLoopGains`, the env's ``inner_loop`` argument), so a
+user can study a stiffer or softer robot:
+
+| name | meaning | default | allowed |
+|------|---------|---------|---------|
+| ``k_x_per_s`` | task-space position gain K_x | 60 1/s | (0, 1000] |
+| ``k_v_per_s`` | joint velocity gain K_v of the computed torque | 240 1/s | (0, 1000], and a stable sampled loop (below) |
+| ``k_null_per_s`` | null-space posture gain | 5 1/s | [0, 100] |
+| ``damping`` | lambda of the damped least squares (m, rad) | 1e-3 | (0, 0.1] |
+
+Static stiffness. At rest in contact (qd = 0, gravity cancelled by ``c(q, 0)``), the joint torques
+balance the wall's wrench W: ``M K_v qd_cmd = J^T W``; and ``J qd_cmd = K_x e`` (as lambda -> 0). Hence
+``e = (J M^-1 J^T) W / (K_x K_v)``, and along the wall normal the loop yields like a spring of stiffness
+``f / (x_c - x) = K_x K_v / (J M^-1 J^T)_xx = K_x K_v m_x``, m_x the arm's effective mass along x
+(about 4.8 kg at the start pose: 6.9e4 N/m with the defaults).
+
+Sampled stability. The torques are held over a control period T, so along one task axis the tool
+moves with the constant acceleration ``a_k = K_v (K_x e_k - v_k)`` over each period:
+``v_{k+1} = v_k + T a_k`` and ``e_{k+1} = e_k - T v_k - T^2 a_k / 2`` (a fixed x_c). The gains must make
+this 2x2 map's spectral radius below 1 (:meth:`InnerLoopGains.check_rate`, at every reset); the
+defaults give 0.83 at 500 Hz. (For K_x -> 0 it reduces to ``|1 - K_v T| < 1``.)
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from importlib import resources
+from typing import Any
 
 import mujoco
 import numpy as np
+
+from fti_env.validation import ConfigError, as_float, check_keys
 
 ASSET = "arm7.xml"
 N_JOINTS = 7
@@ -42,31 +68,81 @@ def load_model() -> mujoco.MjModel:
         return mujoco.MjModel.from_xml_path(str(p))
 
 
+@dataclass(frozen=True)
+class InnerLoopGains:
+    """The inner loop's gains, a plant parameter; the table and bounds are in the module docstring."""
+
+    k_x_per_s: float = 60.0
+    k_v_per_s: float = 240.0
+    k_null_per_s: float = 5.0
+    damping: float = 1e-3
+
+    @classmethod
+    def from_config(cls, cfg: Any, field_name: str = "inner_loop") -> "InnerLoopGains":
+        """From ``None`` (the defaults), an InnerLoopGains, or a mapping of some of its fields."""
+        if cfg is None:
+            return cls()
+        if isinstance(cfg, InnerLoopGains):
+            cfg = cfg.to_config()
+        cfg = check_keys(field_name, cfg, ["k_x_per_s", "k_v_per_s", "k_null_per_s", "damping"])
+        d = cls()
+        return cls(
+            k_x_per_s=as_float(f"{field_name}.k_x_per_s", cfg.get("k_x_per_s", d.k_x_per_s), low=0.0,
+                               low_inclusive=False, high=1000.0),
+            k_v_per_s=as_float(f"{field_name}.k_v_per_s", cfg.get("k_v_per_s", d.k_v_per_s), low=0.0,
+                               low_inclusive=False, high=1000.0),
+            k_null_per_s=as_float(f"{field_name}.k_null_per_s", cfg.get("k_null_per_s", d.k_null_per_s),
+                                  low=0.0, high=100.0),
+            damping=as_float(f"{field_name}.damping", cfg.get("damping", d.damping), low=0.0,
+                             low_inclusive=False, high=0.1),
+        )
+
+    def sampled_spectral_radius(self, control_period_s: float) -> float:
+        """Spectral radius of the sampled 1-DoF inner loop (module docstring); < 1 is stable."""
+        t, kx, kv = control_period_s, self.k_x_per_s, self.k_v_per_s
+        a = np.array([[1.0 - 0.5 * t * t * kv * kx, -t + 0.5 * t * t * kv], [t * kv * kx, 1.0 - t * kv]])
+        return float(np.max(np.abs(np.linalg.eigvals(a))))
+
+    def check_rate(self, control_period_s: float, field_name: str = "inner_loop") -> None:
+        """The sampled inner loop must be stable at the control period (see the module docstring)."""
+        rho = self.sampled_spectral_radius(control_period_s)
+        if not rho < 1.0:
+            raise ConfigError(f"{field_name}: k_x_per_s = {self.k_x_per_s:g} and k_v_per_s = {self.k_v_per_s:g} "
+                              f"1/s at the control period {control_period_s:g} s give a sampled inner loop with "
+                              f"spectral radius {rho:.4g}, not below the bound 1 (unstable)")
+
+    def to_config(self) -> dict:
+        return {"k_x_per_s": self.k_x_per_s, "k_v_per_s": self.k_v_per_s, "k_null_per_s": self.k_null_per_s,
+                "damping": self.damping}
+
+
 class InnerLoop:
     """Differential IK + computed torque; see the module docstring. Gains in 1/s."""
 
-    def __init__(self, model: mujoco.MjModel, k_x_per_s: float = 60.0, k_v_per_s: float = 240.0,
-                 k_null_per_s: float = 5.0, damping: float = 1e-3):
+    def __init__(self, model: mujoco.MjModel, gains: InnerLoopGains | None = None):
         self.m = model
         self.site = model.site("tool_tip").id
-        self.k_x = k_x_per_s
-        self.k_v = k_v_per_s
-        self.k_null = k_null_per_s
-        self.lam2 = damping**2
+        self.set_gains(InnerLoopGains() if gains is None else gains)
         self.q_posture = Q_SEED.copy()
         self._jac = np.zeros((6, model.nv))
-        self._jac_t = self._jac.T
         self._quat = np.zeros(4)
         self._err = np.zeros(6)
         self._rot_err = np.zeros(3)
         self._a = np.zeros((6, 6))
-        self._lam2_eye = self.lam2 * np.eye(6)
         self._qd_p = np.zeros(model.nv)
         self._qd_cmd = np.zeros(model.nv)
         self._rhs = np.zeros(6)
         self._qdd = np.zeros(model.nv)
         self._tau = np.zeros(model.nv)
         self._y = np.zeros(6)
+
+    def set_gains(self, gains: InnerLoopGains) -> None:
+        self.gains = gains
+        self.k_x = gains.k_x_per_s
+        self.k_v = gains.k_v_per_s
+        self.k_null = gains.k_null_per_s
+        self.lam2 = gains.damping**2
+        self._lam2_eye = self.lam2 * np.eye(6)
 
     def torques(self, d: mujoco.MjData, p_c: np.ndarray, v_ff: np.ndarray) -> np.ndarray:
         """Joint torques (N m) that drive the tool to position p_c (m) with feed-forward velocity v_ff (m/s).
@@ -89,11 +165,12 @@ class InnerLoop:
         qd_p *= self.k_null
         np.subtract(err, np.dot(jac, qd_p), out=self._rhs)
         a = self._a
-        np.dot(jac, self._jac_t, out=a)
+        jac_t = jac.T  # a view made here: a stored view would not survive copy.deepcopy
+        np.dot(jac, jac_t, out=a)
         a += self._lam2_eye
         mujoco.mju_cholFactor(a, 0.0)
         mujoco.mju_cholSolve(self._y, a, self._rhs)
-        np.dot(self._jac_t, self._y, out=self._qd_cmd)
+        np.dot(jac_t, self._y, out=self._qd_cmd)
         self._qd_cmd += qd_p
         np.subtract(self._qd_cmd, d.qvel, out=self._qdd)
         self._qdd *= self.k_v

@@ -19,8 +19,10 @@ sensor) is data, see :mod:`fti_env.scenario`.
 |-----|--------|---------|------|
 | 0 | compliant offset x_dc along the wall normal | ``x_dc = a * x_dc_scale_m`` (default 0.2 m) | m |
 
-Out-of-range actions are clipped to [-1, 1] (``info["action_clipped"]``); NaN
-or inf raise ``ValueError``.
+Out-of-range actions are clipped to [-1, 1] (``info["action_clipped"]``); an
+action that is not real finite numbers of shape (1,) (NaN, inf, bool, complex,
+strings) raises ``ValueError``; ``step`` before ``reset`` or after the episode
+ended (terminated or truncated) raises ``RuntimeError``.
 
 ## Observation Space
 
@@ -62,8 +64,12 @@ only from scenario families and the sensor model, both drawn from ``np_random``.
 
 ``gymnasium.make("FTI/ForceTracking-v0", scenario="paper/fig6", x_dc_scale_m=0.2,
 de_f_cutoff_hz=50.0, smooth_weight=1.0, termination_penalty=100.0,
-render_mode=None, width=640, height=480)``; ``reset(options={"scenario": ...})``
-swaps the scenario for one episode.
+render_mode=None, width=640, height=480, inner_loop=None)``;
+``reset(options={"scenario": ...})`` swaps the scenario for one episode.
+``inner_loop`` sets the arm's inner-loop gains (a mapping of
+:class:`fti_env.arm.InnerLoopGains` fields; the defaults when ``None``), also
+``env.set_inner_loop_gains(...)`` between episodes. ``copy.deepcopy`` of a
+running env continues identically.
 
 ## Version History
 
@@ -72,6 +78,7 @@ swaps the scenario for one episode.
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -83,7 +90,7 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from fti_env import observation as obs_layout
-from fti_env.arm import N_JOINTS, InnerLoop, load_model, solve_start_pose
+from fti_env.arm import N_JOINTS, InnerLoop, InnerLoopGains, load_model, solve_start_pose
 from fti_env.force_sensor import ForceSensor, lowpass_alpha
 from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
@@ -114,10 +121,11 @@ class ForceTrackingEnv(gym.Env, EzPickle):
 
     def __init__(self, scenario: Any = "paper/fig6", x_dc_scale_m: float = 0.2, de_f_cutoff_hz: float = 50.0,
                  smooth_weight: float = 1.0, termination_penalty: float = 100.0,
-                 render_mode: str | None = None, width: int = 640, height: int = 480):
+                 render_mode: str | None = None, width: int = 640, height: int = 480, inner_loop: Any = None):
         EzPickle.__init__(self, scenario, x_dc_scale_m, de_f_cutoff_hz, smooth_weight, termination_penalty,
-                          render_mode, width, height)
+                          render_mode, width, height, inner_loop)
         self.source = load_scenario(scenario)
+        gains = InnerLoopGains.from_config(inner_loop)
         self.x_dc_scale_m = positive("x_dc_scale_m", x_dc_scale_m)
         self.de_f_cutoff_hz = positive("de_f_cutoff_hz", de_f_cutoff_hz)
         self.smooth_weight = non_negative("smooth_weight", smooth_weight)
@@ -131,7 +139,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self.data = mujoco.MjData(self.model)
         self.model.vis.global_.offwidth = max(self.model.vis.global_.offwidth, int(width))
         self.model.vis.global_.offheight = max(self.model.vis.global_.offheight, int(height))
-        self.inner = InnerLoop(self.model)
+        self.inner = InnerLoop(self.model, gains)
         self._site = self.model.site("tool_tip").id
         self.wall = PhysicalWall(self.model)
         self._start_pose_cache: dict[tuple[float, float], np.ndarray] = {}
@@ -146,12 +154,26 @@ class ForceTrackingEnv(gym.Env, EzPickle):
             np.random.default_rng(0))
         self._renderer = None
         self._width, self._height = int(width), int(height)
+        self._episode_end: str | None = "not started"  # why step() must wait for reset(), or None
 
+    def __deepcopy__(self, memo):
+        """A faithful copy of a running env (MuJoCo state, wall, sensor, filters, RNG); the renderer
+        is not copied (the copy makes its own on the first render)."""
+        new = type(self).__new__(type(self))
+        memo[id(self)] = new
+        for key, value in self.__dict__.items():
+            setattr(new, key, None if key == "_renderer" else copy.deepcopy(value, memo))
+        return new
     # ------------------------------------------------------------------ helpers
     @property
     def dt(self) -> float:
         """Control period (s)."""
         return self.scenario.control_period_s
+
+    def set_inner_loop_gains(self, gains: Any) -> None:
+        """Change the inner loop's gains (:class:`fti_env.arm.InnerLoopGains` or a mapping of its
+        fields); they hold until changed again (e.g. a domain-randomisation draw before each reset)."""
+        self.inner.set_gains(InnerLoopGains.from_config(gains))
 
     def _start_pose(self, x: float, z: float) -> np.ndarray:
         key = (round(x, 9), round(z, 9))
@@ -177,6 +199,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         src = self.source if spec is None else load_scenario(spec)
         self.scenario = src.sample(self.np_random) if isinstance(src, ScenarioFamily) else src
         sc = self.scenario
+        self.inner.gains.check_rate(sc.control_period_s)
         m, d = self.model, self.data
         m.opt.timestep = 1.0 / sc.physics_hz
         mujoco.mj_resetData(m, d)
@@ -194,7 +217,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._x_dc = 0.0
         self._had_contact = False
         self._no_contact_s = 0.0
-        self._terminated = False
+        self._episode_end = None
         self._t_tol = 0.5 / sc.physics_hz
         mujoco.mj_forward(m, d)
         mujoco.mj_step1(m, d)
@@ -212,8 +235,10 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         obs = self._observation()
         reason = self._termination(smp)
         terminated = reason is not None
-        self._terminated = terminated
         truncated = (not terminated) and self._k >= self.scenario.n_control_steps
+        if terminated or truncated:
+            self._episode_end = (f"terminated ({reason})" if terminated else
+                                 f"truncated at duration_s = {self.scenario.duration_s:g} s")
         r_force, r_smooth, r_term = self._reward(smp, a, terminated)
         self._last_action = a
         info = self._info(smp, r_force, r_smooth, r_term, a != a_raw)
@@ -223,14 +248,20 @@ class ForceTrackingEnv(gym.Env, EzPickle):
 
     # ------------------------------------------------------------------ stages
     def _check_action(self, action) -> float:
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        """The action as a float: real finite numbers (no bool, complex or string) of shape (1,);
+        and only inside an episode."""
+        if self._episode_end is not None:
+            if self._episode_end == "not started":
+                raise RuntimeError("step() called before reset(); call reset() first")
+            raise RuntimeError(f"step() called after the episode ended ({self._episode_end}); call reset() first")
+        a = np.asarray(action)
+        if a.dtype.kind not in "fiu":
+            raise ValueError(f"action: expected real numbers (float or int), got {action!r} of dtype {a.dtype}")
         if a.shape != (1,):
-            raise ValueError(f"action: expected shape (1,), got {np.shape(action)}")
+            raise ValueError(f"action: expected shape (1,), got {a.shape}")
         a_raw = float(a[0])
         if not math.isfinite(a_raw):
             raise ValueError(f"action: must be finite, got {a_raw}")
-        if self._terminated:
-            raise RuntimeError("step() called on a terminated episode; call reset() first")
         return a_raw
 
     def _before_step(self, a_raw: float) -> float:

@@ -151,3 +151,115 @@ def test_render_rgb_array_not_blank():
     assert frame.shape == (240, 320, 3) and frame.dtype == np.uint8
     assert frame.std() > 10  # not a blank image
     env.close()
+
+
+@pytest.mark.parametrize("action, match", [
+    ([True], r"action: expected real numbers"),
+    (np.array([True]), r"action: expected real numbers"),
+    (["0.1"], r"action: expected real numbers"),
+    ("0.1", r"action: expected real numbers"),
+    (np.array([0.1 + 0.2j]), r"action: expected real numbers"),
+    ([None], r"action: expected real numbers"),
+    (0.1, r"action: expected shape \(1,\), got \(\)"),
+    (np.array([[0.1]]), r"action: expected shape \(1,\), got \(1, 1\)"),
+])
+def test_actions_must_be_real_numbers_of_shape_one(action, match):
+    env = gym.make("FTI/ForceTracking-v0", scenario="paper/fig6").unwrapped
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=match):
+        env.step(action)
+    env.step([0])  # an int list is a real number of the right shape
+
+
+def test_step_before_reset_and_after_the_end_is_a_clear_error(fig6_dict):
+    env = gym.make("FTI/ForceTracking-v0", scenario={**fig6_dict, "duration_s": 0.1}).unwrapped
+    with pytest.raises(RuntimeError, match=r"step\(\) called before reset\(\)"):
+        env.step(np.array([0.0], np.float32))
+    env.reset(seed=0)
+    for _ in range(50):
+        *_, trunc, info = env.step(np.array([0.0], np.float32))
+    assert trunc and info["t_s"] == pytest.approx(0.1)
+    with pytest.raises(RuntimeError, match=r"after the episode ended \(truncated at duration_s = 0\.1 s\)"):
+        env.step(np.array([0.0], np.float32))
+    env.reset(seed=0)
+    env.step(np.array([0.0], np.float32))  # a reset opens a new episode
+
+
+def test_deepcopy_of_a_running_env_continues_identically():
+    """A stiffness switch, a moving indent and a noisy sensor: physics, wall, filters and RNG all copy."""
+    import copy
+
+    cfg = {"name": "copy", "wall": {"x_e_m": 0.4, "profile": {"kind": "indent", "depth_m": 0.003},
+                                     "stiffness": {"kind": "piecewise", "k_e_n_per_m": [2e4, 1e4],
+                                                   "switch_times_s": [1.0]}},
+           "force": {"kind": "constant", "f_d_n": 30}, "x_d_m": 0.405, "duration_s": 2.0,
+           "motion": {"length_m": 0.4, "start_s": 0.1, "end_s": 1.9, "z_start_m": 0.3},
+           "sensor": {"noise_std_n": 0.5, "lowpass_hz": 200.0}}
+    env = gym.make("FTI/ForceTracking-v0", scenario=cfg)
+    env.reset(seed=4)
+    rng = np.random.default_rng(0)
+    for _ in range(300):
+        env.step(rng.uniform(-0.01, 0.01, size=1).astype(np.float32))
+    clone = copy.deepcopy(env)
+    assert clone.unwrapped.data is not env.unwrapped.data and clone.unwrapped.model is not env.unwrapped.model
+    for _ in range(500):  # across the switch at 1 s
+        a = rng.uniform(-0.01, 0.01, size=1).astype(np.float32)
+        o1, r1, t1, tr1, i1 = env.step(a)
+        o2, r2, t2, tr2, i2 = clone.step(a)
+        np.testing.assert_array_equal(o1, o2)
+        assert (r1, t1, tr1) == (r2, t2, tr2) and i1 == i2
+        assert not t1
+    assert i1["f_measured_n"] != i1["f_true_n"]  # the noise was drawn from the copied RNG
+
+
+@pytest.mark.parametrize("gains, match", [
+    ({"k_x_per_s": 0.0}, r"inner_loop\.k_x_per_s: must be > 0, got 0"),
+    ({"k_v_per_s": 5000.0}, r"inner_loop\.k_v_per_s: must be <= 1000, got 5000"),
+    ({"damping": -1.0}, r"inner_loop\.damping: must be > 0"),
+    ({"k_x": 60.0}, r"inner_loop: unknown key\(s\) \['k_x'\]"),
+])
+def test_bad_inner_loop_gains(gains, match):
+    with pytest.raises(ValueError, match=match):
+        gym.make("FTI/ForceTracking-v0", scenario="paper/fig6", inner_loop=gains)
+
+
+def test_inner_loop_must_be_stable_at_the_control_rate(fig6_dict):
+    """K_v = 900 1/s is fine at 500 Hz; at 100 Hz the sampled loop's map (by hand for K_x -> 0 it is
+    |1 - K_v T| = 8 > 1) is unstable, and reset refuses it."""
+    env = gym.make("FTI/ForceTracking-v0", scenario={**fig6_dict, "control_hz": 100, "physics_hz": 2000},
+                   inner_loop={"k_v_per_s": 900.0}).unwrapped
+    with pytest.raises(ValueError, match=r"inner_loop: k_x_per_s = 60 and k_v_per_s = 900 1/s at the control "
+                                         r"period 0\.01 s give .* spectral radius .* not below the bound 1"):
+        env.reset(seed=0)
+
+
+def _static_press(fig6_dict, gains):
+    """Hold x_c = x_d = 0.41 m against a flat 1e4 N/m wall at x_e = 0.4 with no motion; return
+    (measured f / (x_c - x), the stiffness derived independently from MuJoCo's J and M)."""
+    import mujoco
+
+    cfg = {**fig6_dict, "x_d_m": 0.41, "duration_s": 2.0,
+           "wall": {"x_e_m": 0.4, "stiffness": {"kind": "constant", "k_e_n_per_m": 1e4}},
+           "motion": {"length_m": 0.0, "start_s": 0.5, "end_s": 1.5, "z_start_m": 0.5}}
+    env = gym.make("FTI/ForceTracking-v0", scenario=cfg, inner_loop=gains).unwrapped
+    env.reset(seed=0)
+    for _ in range(999):
+        *_, info = env.step(np.array([0.0], np.float32))
+    measured = info["f_true_n"] / (info["x_c_m"] - info["x_m"])
+    # Derivation (see fti_env.arm): at rest, M K_v qd_cmd = J^T W and J qd_cmd = K_x e, so
+    # e_x = (J M^-1 J^T)_xx f / (K_x K_v): the stiffness is K_x K_v / (j_x M^-1 j_x^T).
+    m, d = env.model, env.data
+    jac = np.zeros((6, m.nv))
+    mujoco.mj_jacSite(m, d, jac[:3], jac[3:], m.site("tool_tip").id)
+    m_inv_jt = np.zeros((m.nv, 1))
+    mujoco.mj_solveM(m, d, m_inv_jt.T, jac[:1].copy())
+    g = env.inner.gains
+    return measured, g.k_x_per_s * g.k_v_per_s / float(jac[0] @ m_inv_jt[:, 0])
+
+
+@pytest.mark.parametrize("gains", [None, {"k_x_per_s": 30.0, "k_v_per_s": 120.0}, {"k_x_per_s": 120.0}])
+def test_static_stiffness_of_the_inner_loop_against_its_gains(fig6_dict, gains):
+    measured, derived = _static_press(fig6_dict, gains)
+    assert measured == pytest.approx(derived, rel=2e-3)
+    if gains is None:
+        assert 6e4 < measured < 9e4  # the documented 6.9e4 .. 8.1e4 N/m over the lower path
