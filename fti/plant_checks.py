@@ -68,11 +68,12 @@ def inner_loop_static_stiffness_n_per_m(env) -> float:
 
 
 def static_press(k_e_n_per_m: float, contact: str = "spring", x_c_m: float = 0.406, n_steps: int = 1500,
-                 z_m: float = 0.5, stiffness: dict | None = None) -> dict:
+                 z_m: float = 0.5, stiffness: dict | None = None, inner_loop: dict | None = None) -> dict:
     """Hold x_c into a flat wall at x_e = 0.4 m, tool at height z_m (m), for n_steps control steps.
 
     ``stiffness``: a wall stiffness config replacing the constant ``k_e_n_per_m`` (e.g. a
-    piecewise schedule); the expected force is the k_e in force at the end.
+    piecewise schedule); the expected force is the k_e in force at the end. ``inner_loop``:
+    the env's inner-loop gains (:class:`fti_env.arm.InnerLoopGains` fields; None: the defaults).
     """
     stiff = {"kind": "constant", "k_e_n_per_m": k_e_n_per_m} if stiffness is None else stiffness
     control_hz = 500  # the press's own rate, written into its scenario
@@ -81,7 +82,7 @@ def static_press(k_e_n_per_m: float, contact: str = "spring", x_c_m: float = 0.4
            "wall": {"x_e_m": 0.4, "stiffness": stiff, "contact": contact},
            "force": {"kind": "constant", "f_d_n": 50}, "motion": {"length_m": 0.0, "start_s": 0.0, "end_s": 1.0,
                                                                   "z_start_m": z_m}}
-    env = gym.make("FTI/ForceTracking-v0", scenario=cfg)
+    env = gym.make("FTI/ForceTracking-v0", scenario=cfg, inner_loop=inner_loop)
     env.reset(seed=0)
     action = np.array([(cfg["x_d_m"] - x_c_m) / env.unwrapped.x_dc_scale_m], np.float32)
     for _ in range(n_steps):

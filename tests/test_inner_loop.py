@@ -16,7 +16,7 @@ import pytest
 
 from baselines.pure_impedance import PureImpedance
 from fti.studies.inner_loop import (free_space_frequency_response, inner_loop_model_response,
-                                    pure_impedance_onset, pure_impedance_spectral_radii)
+                                    pure_impedance_onset, pure_impedance_spectral_radii, stiffness_along_path)
 from fti_env.ideal_plant import IdealPlant
 
 T = 0.002
@@ -64,3 +64,10 @@ def test_pure_impedance_chatters_on_the_arm_where_the_ideal_plant_is_stable():
     assert soft["outcome"] == "stable" and soft["rho_inner"] < 1.0
     assert stiff["outcome"] != "stable"
     assert stiff["rho_ideal"] < 1.0 < stiff["rho_inner"]  # sampling alone does not explain it; the inner loop does
+
+
+def test_the_study_runs_a_stiffer_robot():
+    """Inner-loop gains as a plant parameter: K_x, K_v doubled give four times the static stiffness
+    Lambda K_x K_v (Lambda from MuJoCo's mass matrix at the pose, the gains from the request, not the env)."""
+    row, = stiffness_along_path([0.5], inner_loop={"k_x_per_s": 120.0, "k_v_per_s": 480.0})
+    assert row["measured_n_per_m"] == pytest.approx(row["lambda_kg"] * 120.0 * 480.0, rel=1e-3)

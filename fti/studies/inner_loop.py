@@ -47,23 +47,24 @@ ERROR_SHARE_CONTROLLERS = ("pure_impedance:paper", "lee_buss:paper_sampled", "le
                            "seraji_colbaugh:tuned", "jung_hsia_bonitz:tuned", "duan_variable_damping:tuned")
 
 
-def _make_env(cfg):
+def _make_env(cfg, inner_loop: dict | None = None):
     import gymnasium as gym
 
     import fti_env
 
     gym.register_envs(fti_env)
-    return gym.make("FTI/ForceTracking-v0", scenario=cfg)
+    return gym.make("FTI/ForceTracking-v0", scenario=cfg, inner_loop=inner_loop)
 
 
 # ---------------------------------------------------------------------------- static stiffness
-def stiffness_along_path(z_values_m=None, k_e_n_per_m: float = 1.0e4) -> list[dict]:
+def stiffness_along_path(z_values_m=None, k_e_n_per_m: float = 1.0e4, inner_loop: dict | None = None) -> list[dict]:
     """At each height z: a static press (x_c 6 mm into a flat wall) measures f/(x_c - x) and
-    Lambda K_x K_v at the final pose (:func:`fti.plant_checks.static_press`)."""
+    Lambda K_x K_v at the final pose (:func:`fti.plant_checks.static_press`). ``inner_loop``: the
+    plant's inner-loop gains (:class:`fti_env.arm.InnerLoopGains` fields; None: the env's defaults)."""
     zs = np.linspace(*PATH_Z_M, 9) if z_values_m is None else [positive("z_values_m[]", z) for z in z_values_m]
     out = []
     for z in zs:
-        r = static_press(positive("k_e_n_per_m", k_e_n_per_m), "spring", z_m=float(z))
+        r = static_press(positive("k_e_n_per_m", k_e_n_per_m), "spring", z_m=float(z), inner_loop=inner_loop)
         out.append({"z_m": float(z), "lambda_kg": r["lambda_kg"], "measured_n_per_m": r["static_stiffness_n_per_m"],
                     "predicted_n_per_m": r["predicted_static_stiffness_n_per_m"], "terminated": r["terminated"]})
     return out
@@ -96,14 +97,15 @@ def inner_loop_model_response(omega_rad_s, k_x_per_s: float, k_v_per_s: float, d
 
 
 def free_space_frequency_response(z_m: float, freqs_hz=(1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 50.0),
-                                  amplitude_m: float = 1.0e-3, cycles: int = 6) -> list[dict]:
+                                  amplitude_m: float = 1.0e-3, cycles: int = 6,
+                                  inner_loop: dict | None = None) -> list[dict]:
     """x_c = 0.40 m + A sin(w t) along the wall normal in free space at height z; |x/x_c| and phase
     (least squares on sin/cos over the last ``cycles - 1`` periods) per frequency."""
     out = []
     for f_hz in freqs_hz:
         f_hz = positive("freqs_hz[]", f_hz)
         duration = max(0.5, cycles / f_hz)
-        env = _make_env(_free_space_cfg(positive("z_m", z_m), duration))
+        env = _make_env(_free_space_cfg(positive("z_m", z_m), duration), inner_loop)
         try:
             env.reset(seed=0)
             u = env.unwrapped
@@ -163,14 +165,15 @@ def pure_impedance_spectral_radii(gains: PureImpedanceGains, k_e_n_per_m: float,
     return rho[0], rho[1]
 
 
-def pure_impedance_model_onsets(control_hz: int | None = None, lambda_kg: float | None = None) -> dict[str, float]:
+def pure_impedance_model_onsets(control_hz: int | None = None, lambda_kg: float | None = None,
+                                inner_loop: dict | None = None) -> dict[str, float]:
     """The k_e (N/m) where each model's spectral radius reaches 1 for the paper's pure-impedance gains
     (bisection in log k_e on 1e3 .. 1e7; Lambda and the inner-loop gains from the env at the fig6 start)."""
     from scipy.optimize import brentq
 
     g = PureImpedance.PRESETS["paper"]
     control_hz = round(1.0 / paper_dt_s()) if control_hz is None else control_hz
-    env = _make_env(arm_scenario(1.0e4, control_hz))
+    env = _make_env(arm_scenario(1.0e4, control_hz), inner_loop)
     try:
         env.reset(seed=0)
         lam = arm_normal_mass_kg(env) if lambda_kg is None else positive("lambda_kg", lambda_kg)
@@ -186,14 +189,15 @@ def pure_impedance_model_onsets(control_hz: int | None = None, lambda_kg: float 
     return out
 
 
-def pure_impedance_onset(k_e_values, control_hz: int | None = None, duration_s: float = 2.0) -> list[dict]:
+def pure_impedance_onset(k_e_values, control_hz: int | None = None, duration_s: float = 2.0,
+                         inner_loop: dict | None = None) -> list[dict]:
     """Pure impedance (the paper's Fig. 5 gains) on the arm, a fig6 press with k_e replaced: the outcome
     (stable / oscillating / diverged, :func:`fti.studies.sampled_stability.classify_episode`) and the
     two models' spectral radii (Lambda measured at the start pose). ``control_hz``: the paper's by default."""
     g = PureImpedance.PRESETS["paper"]
     control_hz = round(1.0 / paper_dt_s()) if control_hz is None else control_hz
     out = []
-    env = _make_env(arm_scenario(float(k_e_values[0]), control_hz, duration_s))
+    env = _make_env(arm_scenario(float(k_e_values[0]), control_hz, duration_s), inner_loop)
     try:
         env.reset(seed=0)
         lam = arm_normal_mass_kg(env)
@@ -253,7 +257,8 @@ def _e_f_on_ideal_plant(spec: str, sc) -> np.ndarray:
 
 
 def error_share(controllers=ERROR_SHARE_CONTROLLERS, scenarios=("paper/fig6", "paper/fig8", "paper/fig9",
-                                                                 "paper/fig11")) -> list[dict]:
+                                                                 "paper/fig11"),
+                inner_loop: dict | None = None) -> list[dict]:
     """Per controller and scenario, over the steps after 0.5 s: RMS e_f on the arm; on the ideal plant
     (x = x_c, the same controller and wall); RMS of their difference (the inner loop's part); and, on the
     arm, the mean of e_f and of k_e (x_c - x) in contact (the inner loop's static deflection)."""
@@ -265,7 +270,7 @@ def error_share(controllers=ERROR_SHARE_CONTROLLERS, scenarios=("paper/fig6", "p
     for spec in controllers:
         for name in scenarios:
             sc = load_scenario(name)
-            env = _make_env(name)
+            env = _make_env(name, inner_loop)
             try:
                 tr = run_episode(env, make_controller(spec), seed=0)
             finally:
@@ -372,16 +377,19 @@ def plot_chatter_and_share(onset: list[dict], share: list[dict], path) -> Path:
 def main(argv=None) -> dict:
     parser = argparse.ArgumentParser(description="The arm's inner loop against x = x_c (docs/inner_loop.md).")
     parser.add_argument("--out", default=str(FIGURE_DIR), help="figure folder [docs/figures]")
+    parser.add_argument("--k-x", type=float, default=None, help="inner-loop K_x [1/s] (default: the env's)")
+    parser.add_argument("--k-v", type=float, default=None, help="inner-loop K_v [1/s] (default: the env's)")
     args = parser.parse_args(argv)
     out = Path(args.out)
-    stiff = stiffness_along_path()
+    il = {k: v for k, v in (("k_x_per_s", args.k_x), ("k_v_per_s", args.k_v)) if v is not None} or None
+    stiff = stiffness_along_path(inner_loop=il)
     print("Static stiffness along the path (k_e = 1e4 N/m press, x_c 6 mm in):")
     print("| z [m] | Lambda [kg] | f/(x_c - x) measured [N/m] | Lambda K_x K_v [N/m] | rel. diff |")
     print("|---|---|---|---|---|")
     for r in stiff:
         print(f"| {r['z_m']:.2f} | {r['lambda_kg']:.3f} | {r['measured_n_per_m']:.4g} | {r['predicted_n_per_m']:.4g} "
               f"| {r['measured_n_per_m'] / r['predicted_n_per_m'] - 1:+.1e} |")
-    resp = [row for z in (0.3, 0.5, 0.7) for row in free_space_frequency_response(z)]
+    resp = [row for z in (0.3, 0.5, 0.7) for row in free_space_frequency_response(z, inner_loop=il)]
     model = inner_loop_model_response([2 * math.pi * r["f_hz"] for r in resp[:8]], resp[0]["k_x_per_s"],
                                       resp[0]["k_v_per_s"], resp[0]["dt_s"])
     print("\nFree-space response |x/x_c| (phase deg) along the normal:")
@@ -393,8 +401,8 @@ def main(argv=None) -> dict:
         print(f"| {f_hz:g} | {abs(c):.3f} ({math.degrees(np.angle(c)):.0f}) | {abs(s):.3f} "
               f"({math.degrees(np.angle(s)):.0f}) | " + " | ".join(cells) + " |")
     print(f"wrote {plot_stiffness_and_bandwidth(stiff, resp, out / 'inner_loop_stiffness_bandwidth.png')}")
-    onset = pure_impedance_onset(np.geomspace(1e3, 3e5, 16))
-    onsets = pure_impedance_model_onsets()
+    onset = pure_impedance_onset(np.geomspace(1e3, 3e5, 16), inner_loop=il)
+    onsets = pure_impedance_model_onsets(inner_loop=il)
     print(f"\nPure impedance (paper gains) at 500 Hz against k_e (fig6 press, 2 s); spectral radius 1 at "
           f"k_e = {onsets['ideal_plant']:.4g} N/m (ideal plant), {onsets['inner_loop_model']:.4g} N/m (inner-loop model):")
     print("| k_e [N/m] | arm outcome | RMS step-to-step f change, last 0.5 s [N] | spectral radius, ideal plant "
@@ -403,7 +411,7 @@ def main(argv=None) -> dict:
     for r in onset:
         print(f"| {r['k_e_n_per_m']:.3g} | {r['outcome']} {r['reason'] or ''} | {r['tail_rms_step_n']:.3g} "
               f"| {r['rho_ideal']:.4f} | {r['rho_inner']:.4f} |")
-    share = error_share()
+    share = error_share(inner_loop=il)
     print("\nForce error on the arm and on the ideal plant (t >= 0.5 s; means: in contact, on the arm):")
     print("| controller | scenario | RMS e_f, arm [N] | RMS e_f, ideal plant [N] | RMS difference [N] "
           "| mean e_f, arm [N] | mean k_e (x_c - x), arm [N] |")
