@@ -30,10 +30,23 @@ error names the field, its value and the bound. The rules:
    of the contact mode; that is ``k_e <= m_eff / (16 h^2)`` less a factor
    ``1 + x_e'^2`` for a sloped surface. ``m_eff`` is the smallest over the
    workspace (:data:`WORKSPACE_X_M` x :data:`WORKSPACE_Z_M`, start poses from the
-   arm's IK) and over the surface directions the profile allows, about 2.9 kg:
-   the bound is about 3e6 N/m at 2 kHz and 3e8 N/m at 20 kHz. (Measured: k_e = 1e7
-   N/m at 2 kHz gives a force swing ten times that at 20 kHz; 1e8 trips the
-   safety limit at 2 kHz and holds at 20 kHz.)
+   arm's IK) and over the surface directions the profile allows: 4.4 kg on a flat
+   wall (4.8 kg at the paper's start pose), so the bound is 4.4e6 N/m at 2 kHz and
+   4.4e8 N/m at 20 kHz.
+
+   **And against the control rate.** The inner loop recomputes its torques once per
+   control period ``T`` and holds them, so its velocity feedback reaches the contact
+   mode through a zero-order hold: lagging it by ``omega T / 2``, it damps the mode in
+   proportion to ``cos(omega T / 2)`` and stops damping at ``omega T = pi``. On the
+   arm (``tests/test_scenario_validation.py``, fig6 at 20 kHz physics, where the
+   integrator is exact enough) a press holds to 1e-3 N at ``omega T = 2`` and swings
+   by newtons, losing contact, from ``omega T`` about 2.8; the rule keeps
+   ``omega T <= 2`` (:data:`OMEGA_T_MAX`, ``cos(1) = 0.54`` of the damping left):
+   ``k_e <= m_eff (2 control_hz)^2``, 4.4e6 N/m at the default 500 Hz whatever the
+   physics rate. At the defaults (2 kHz, 500 Hz, T = 4 h) both halves give the same
+   bound. Issue 11 measured k_e = 1e7 N/m at 2 kHz with a force swing ten times that
+   at 20 kHz (both rejected here); its 1e8 N/m at 20 kHz did not trip the safety limit
+   but a plain press there swings by about 10 N.
 2. **f_d below the safety limit and within the arm's strength**: ``max_t f_d(t) <
    safety_force_n`` (a controller that tracks f_d exactly would otherwise end the
    episode) and ``max_t f_d(t) <=`` the force the motors can press along the normal
@@ -90,6 +103,7 @@ if TYPE_CHECKING:  # a type only: scenario.py imports this module
     from fti_env.scenario import Scenario
 
 OMEGA_H_MAX = 0.5
+OMEGA_T_MAX = 2.0
 MAX_DURATION_S = 60.0
 MAX_PHYSICS_HZ = 100_000
 SINE_SAMPLES_PER_PERIOD = 10
@@ -171,8 +185,14 @@ def worst_inverse_mass_per_kg(max_abs_slope: float) -> float:
 
 
 def stiffness_bound_n_per_m(physics_hz: float, max_abs_slope: float = 0.0) -> float:
-    """The largest k_e rule 1 accepts: ``omega h <= OMEGA_H_MAX`` at the worst pose and direction."""
+    """The largest k_e rule 1 accepts against the physics rate: ``omega h <= OMEGA_H_MAX`` at the
+    worst pose and direction."""
     return OMEGA_H_MAX**2 * physics_hz**2 / worst_inverse_mass_per_kg(max_abs_slope)
+
+
+def control_stiffness_bound_n_per_m(control_hz: float, max_abs_slope: float = 0.0) -> float:
+    """The largest k_e rule 1 accepts against the control rate: ``omega T <= OMEGA_T_MAX``."""
+    return OMEGA_T_MAX**2 * control_hz**2 / worst_inverse_mass_per_kg(max_abs_slope)
 
 
 @functools.lru_cache(maxsize=1)
@@ -272,10 +292,17 @@ def check_feasible(sc: "Scenario") -> None:
             f"{v_n / inner_loop_gain_per_s():g} m into k_e = {k_max:g} N/m: {f_lag:g} N above f_d = {f_max:g} N, "
             f"not below safety_force_n = {safety:g} N")
 
-    # 1. stiffness against the physics rate
+    # 1. stiffness against the physics rate and the control rate
     bound = stiffness_bound_n_per_m(sc.physics_hz, max_slope)
     if k_max > bound:
         raise ConfigError(
             f"wall.stiffness.k_e_n_per_m: {k_max:g} N/m exceeds {bound:.3g} N/m, the bound at physics_hz = "
             f"{sc.physics_hz} (omega h <= {OMEGA_H_MAX:g} for the arm's effective mass at the tool, surface "
             f"slope {max_slope:g}); raise physics_hz or lower k_e")
+    bound = control_stiffness_bound_n_per_m(sc.control_hz, max_slope)
+    if k_max > bound:
+        raise ConfigError(
+            f"wall.stiffness.k_e_n_per_m: {k_max:g} N/m exceeds {bound:.3g} N/m, the bound at control_hz = "
+            f"{sc.control_hz} (omega T <= {OMEGA_T_MAX:g}: the contact mode of the arm's effective mass must stay "
+            f"slow enough for the inner loop, sampled once per control period, to damp it; surface slope "
+            f"{max_slope:g}); raise control_hz or lower k_e")

@@ -1,6 +1,7 @@
 """The feasibility validator (fti_env.feasibility): the stiffness bound checked against MuJoCo's own
 integration of the arm, and each rule's error naming the field, the value and the bound."""
 
+import dataclasses
 import math
 import re
 
@@ -18,6 +19,7 @@ from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import available_scenarios, load_scenario
 from fti_env.scenario_family import ScenarioFamily
 from fti_env.validation import ConfigError
+from fti_env.wall_stiffness import StiffnessSchedule
 
 
 # ---------------------------------------------------------------------- rule 1 on the arm itself
@@ -98,26 +100,57 @@ def _stiff(k, **wall):
 
 
 def test_issue_stiffness_cases():
-    """The issue's measurements: k_e = 1e7 at 2 kHz rejected; 1e8 at 20 kHz accepted; 1e9 at 20 kHz rejected."""
+    """Issue 11.5: k_e = 1e7 at 2 kHz rejected (physics rate); 1e8 at 20 kHz rejected at the default
+    500 Hz control (control rate) and accepted at 5 kHz control; 1e9 at 20 kHz rejected."""
     bound = feasibility.stiffness_bound_n_per_m(2000)
     with pytest.raises(ConfigError, match=rf"wall\.stiffness\.k_e_n_per_m: 1e\+07 N/m exceeds {re.escape(f'{bound:.3g}')} N/m, "
                                           r"the bound at physics_hz = 2000"):
         _load(_fig6(wall=_stiff(1e7)))
-    assert _load(_fig6(wall=_stiff(1e8), physics_hz=20000)).wall.stiffness(0.0) == 1e8
-    with pytest.raises(ConfigError, match=r"k_e_n_per_m: 1e\+09 N/m exceeds"):
-        _load(_fig6(wall=_stiff(1e9), physics_hz=20000))
+    with pytest.raises(ConfigError, match=r"k_e_n_per_m: 1e\+08 N/m exceeds 4\.38e\+06 N/m, the bound at control_hz = 500 "
+                                          r"\(omega T <= 2"):
+        _load(_fig6(wall=_stiff(1e8), physics_hz=20000))
+    assert _load(_fig6(wall=_stiff(1e8), physics_hz=20000, control_hz=5000)).wall.stiffness(0.0) == 1e8
+    with pytest.raises(ConfigError, match=r"k_e_n_per_m: 1e\+09 N/m exceeds .* the bound at physics_hz = 20000"):
+        _load(_fig6(wall=_stiff(1e9), physics_hz=20000, control_hz=5000))
+
+
+def _press_in_env(k_e, physics_hz, steps=200):
+    """fig6 with k_e (validator bypassed: a Scenario object is taken as is), a constant command
+    that presses about 50 N; (mean, std) of the true force over the last 50 steps."""
+    base = load_scenario("paper/fig6")
+    sc = dataclasses.replace(base, wall=dataclasses.replace(base.wall, stiffness=StiffnessSchedule((k_e,))),
+                             physics_hz=physics_hz, duration_s=steps / base.control_hz)
+    env = gym.make("FTI/ForceTracking-v0", scenario=sc)
+    env.reset(seed=0)
+    # the inner loop's static stiffness at the start pose is about 6.9e4 N/m (fti.plant_checks)
+    a = np.array([(sc.x_d_m - (sc.wall.x_e_m + 50.0 / k_e + 50.0 / 6.9e4)) / 0.2], dtype=np.float32)
+    f = []
+    for _ in range(steps):
+        obs, r, terminated, truncated, info = env.step(a)
+        f.append(info["f_true_n"])
+        assert np.all(np.isfinite(obs)) and not terminated, info.get("termination_reason")
+    return float(np.mean(f[-50:])), float(np.std(f[-50:]))
+
+
+def test_control_rate_bound_on_the_arm():
+    """The contact mode against the inner loop's 500 Hz sampling, at 20 kHz physics (omega h <= 0.23
+    here, so the integrator is not the limit): a press holds at omega T = 2 (the rule) and swings
+    by newtons at omega T = 3, short of the pi where the held velocity feedback stops damping."""
+    model = load_model()
+    m = 1.0 / feasibility.tool_inverse_mass(model, solve_start_pose(model, np.array([0.4, 0.0, 0.3])))[0, 0]
+    T = 1.0 / 500
+    mean, std = _press_in_env(m * (2.0 / T) ** 2, 20000)
+    assert std < 0.05 and mean == pytest.approx(50.0, abs=1.0)
+    mean, std = _press_in_env(m * (3.0 / T) ** 2, 20000)
+    assert std > 1.0
 
 
 def test_env_runs_at_the_stiffness_bound():
-    """At the bound the env presses without diverging; 1 % above it the scenario is refused."""
+    """At the validator's bound the env presses to about 50 N without a swing; 1 % above it the
+    scenario is refused."""
     bound = feasibility.stiffness_bound_n_per_m(2000)
-    cfg = _fig6(wall=_stiff(bound), duration_s=0.2)
-    env = gym.make("FTI/ForceTracking-v0", scenario=cfg)
-    env.reset(seed=0)
-    a = np.array([(cfg["x_d_m"] - (0.4 + 50.0 / bound + 50.0 / 6.8e4)) / 0.2], dtype=np.float32)
-    for _ in range(100):
-        obs, r, terminated, truncated, info = env.step(a)
-        assert np.all(np.isfinite(obs)) and not terminated, info.get("termination_reason")
+    mean, std = _press_in_env(bound, 2000)
+    assert std < 0.05 and mean == pytest.approx(50.0, abs=1.0)
     with pytest.raises(ConfigError, match=r"exceeds .* N/m, the bound"):
         _load(_fig6(wall=_stiff(1.01 * bound)))
 
