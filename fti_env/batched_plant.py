@@ -39,7 +39,7 @@ import mujoco.batch
 import numpy as np
 
 from fti_env import mj_batched as mjb
-from fti_env.arm import N_JOINTS, Q_TOOL, InnerLoop, load_model
+from fti_env.arm import N_JOINTS, Q_TOOL, InnerLoop, InnerLoopGains, load_model
 from fti_env.force_sensor import ForceSensor
 
 VEL = int(mujoco.mjtStage.mjSTAGE_VEL)
@@ -110,11 +110,16 @@ class CpuPhysics:
 class BatchedInnerLoop:
     """:class:`fti_env.arm.InnerLoop` on N arms (same gains, same arithmetic, see its docstring)."""
 
-    def __init__(self, model: mujoco.MjModel):
-        ref = InnerLoop(model)  # the gains have one home
+    def __init__(self, model: mujoco.MjModel, gains: InnerLoopGains | None = None):
+        self.mass = mjb.MassMatrix(model)
+        self._model = model
+        self.set_gains(InnerLoopGains() if gains is None else gains)
+
+    def set_gains(self, gains: InnerLoopGains) -> None:
+        ref = InnerLoop(self._model, gains)  # the gains and what follows from them have one home
+        self.gains = gains
         self.k_x, self.k_v, self.k_null, self.lam2 = ref.k_x, ref.k_v, ref.k_null, ref.lam2
         self._lam2_eye = ref._lam2_eye
-        self.mass = mjb.MassMatrix(model)
 
     def torques(self, phys: CpuPhysics, ids, p_c: np.ndarray, v_ff: np.ndarray, q_posture: np.ndarray) -> np.ndarray:
         """Joint torques (n, 7) driving each tool to p_c (n, 3) with feed-forward v_ff (n, 3)."""

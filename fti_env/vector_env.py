@@ -26,7 +26,9 @@ Only the ``spring`` contact model is batched (the ``mujoco`` one reads its force
 from each data's contact list); render is not offered (render one sub-env with
 the single env and its seed).
 
-Extra argument: ``nthread`` (default 1), the threads MuJoCo's batch engine steps on.
+Arguments: those of the single env but its render ones (``scenario``, ``x_dc_scale_m``,
+``de_f_cutoff_hz``, ``smooth_weight``, ``termination_penalty``, ``inner_loop``), ``num_envs``, and
+``nthread`` (default 1), the threads MuJoCo's batch engine steps on.
 """
 
 from __future__ import annotations
@@ -41,7 +43,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from fti_env import observation as obs_layout
-from fti_env.arm import N_JOINTS, solve_start_pose
+from fti_env.arm import N_JOINTS, InnerLoopGains, solve_start_pose
 from fti_env.batched_plant import BatchedInnerLoop, CpuPhysics, SensorBank
 from fti_env.force_sensor import ForceSensor
 from fti_env.force_tracking_v0 import MAX_JOINT_SPEED_RAD_S
@@ -62,7 +64,7 @@ class ForceTrackingVectorEnv(VectorEnv):
 
     def __init__(self, num_envs: int, scenario: Any = "paper/fig6", x_dc_scale_m: float = 0.2,
                  de_f_cutoff_hz: float = 50.0, smooth_weight: float = 1.0, termination_penalty: float = 100.0,
-                 nthread: int = 1, render_mode: str | None = None):
+                 nthread: int = 1, render_mode: str | None = None, inner_loop: Any = None):
         n = self.num_envs = as_int("num_envs", num_envs, low=1)
         self.x_dc_scale_m = positive("x_dc_scale_m", x_dc_scale_m)
         self.de_f_cutoff_hz = positive("de_f_cutoff_hz", de_f_cutoff_hz)
@@ -85,7 +87,8 @@ class ForceTrackingVectorEnv(VectorEnv):
         self._de_alpha = 1.0 - math.exp(-2.0 * math.pi * self.de_f_cutoff_hz * self.period_s)
 
         self.physics = CpuPhysics(n, self.physics_hz, self.nthread)
-        self.inner = BatchedInnerLoop(self.physics.model)
+        self.inner = BatchedInnerLoop(self.physics.model, InnerLoopGains.from_config(inner_loop))
+        self.inner.gains.check_rate(self.period_s)
         self.sensor = SensorBank(n)
         self.single_action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self.single_observation_space = spaces.Box(-np.inf, np.inf, shape=(obs_layout.SIZE,), dtype=np.float32)
@@ -112,6 +115,7 @@ class ForceTrackingVectorEnv(VectorEnv):
         self.f_true, self.f_meas, self.f_d = f(), f(), f()
         self._tables = np.zeros((3, n, 1))  # f_d, s_d, v_s on the control grid t_k = k T, (3, N, steps + 1)
         self._k_e = np.zeros((n, 1))  # k_e on the substep grid t_k + j h, index k * substeps + j
+        self._k_e_holds = np.zeros((n, 1), bool)  # k_e the same at every substep of period k
         self._obs = np.zeros((n, obs_layout.SIZE), np.float32)
         self._autoreset = np.zeros(n, bool)
         self._started = False
@@ -162,6 +166,9 @@ class ForceTrackingVectorEnv(VectorEnv):
             k_e = np.zeros((self.num_envs, (n + 1) * S))
             k_e[:, : self._k_e.shape[1]] = self._k_e
             self._k_e = k_e
+            holds = np.zeros((self.num_envs, n + 1), bool)
+            holds[:, : self._k_e_holds.shape[1]] = self._k_e_holds
+            self._k_e_holds = holds
         T, h = self.period_s, 1.0 / self.physics_hz
         tab = self._tables
         tab[0, i, : n + 1] = [sc.force(k * T) for k in range(n + 1)]
@@ -171,6 +178,8 @@ class ForceTrackingVectorEnv(VectorEnv):
             self._k_e[i, : (n + 1) * S] = stiffness(0.0)
         else:  # t0 + j h as the single env's substeps form it
             self._k_e[i, : (n + 1) * S] = [stiffness(k * T + j * h) for k in range(n + 1) for j in range(S)]
+        per_period = self._k_e[i, : (n + 1) * S].reshape(n + 1, S)
+        self._k_e_holds[i, : n + 1] = (per_period == per_period[:, :1]).all(axis=1)
         self.n_steps[i] = n
         self.x_d[i], self.z0[i], self.x_e0[i] = sc.x_d_m, sc.motion.z_start_m, sc.wall.x_e_m
         self.duration[i], self.safety_n[i], self.loss_limit_s[i] = sc.duration_s, sc.safety_force_n, \
@@ -333,11 +342,18 @@ class ForceTrackingVectorEnv(VectorEnv):
         v_ff[:, 2] = self._tables[2, ids, k]
         ph.ctrl[ids, :N_JOINTS] = self.inner.torques(ph, ids, p_c, v_ff, self.q_posture[ids])
         # the substeps, torques held; the wall refreshed before each at its time and the tool's s
-        # (the first substep's at the last sample)
-        for j in range(self.substeps):
-            if j:
-                self._update_wall(ids, k * self.substeps + j)
-            ph.step(ids, 1)
+        # (the first substep's at the last sample). A flat wall whose k_e holds over the period gets the
+        # same values at every refresh, so its substeps run in one call (bit for bit the same).
+        S = self.substeps
+        static = self.flat[ids] & self._k_e_holds[ids, k]
+        if static.any():
+            ph.step(ids[static], S)
+        moving = ids[~static]
+        if len(moving):
+            for j in range(S):
+                if j:
+                    self._update_wall(moving, k[~static] * S + j)
+                ph.step(moving, 1)
         # after: the clock, the force, the force error
         k = k + 1
         self.k[ids] = k
@@ -412,6 +428,12 @@ class ForceTrackingVectorEnv(VectorEnv):
                 info["termination_reason"] = reasons
                 info["_termination_reason"] = ended
         return info
+
+    def set_inner_loop_gains(self, gains: Any) -> None:
+        """Every sub-env's inner-loop gains (as the single env's ``set_inner_loop_gains``), from the next step."""
+        g = InnerLoopGains.from_config(gains)
+        g.check_rate(self.period_s)
+        self.inner.set_gains(g)
 
     @property
     def np_random_seed(self) -> tuple:

@@ -39,11 +39,11 @@ INDENT = _short("paper/fig9", name="indent", wall={
     "profile": {"kind": "indent", "depth_m": 0.002, "center_m": 0.03, "half_width_m": 0.02}})
 
 
-def _run_both(scenario, num_envs, n_steps, seed, action_rng_seed=0, low=-0.05, high=0.15):
+def _run_both(scenario, num_envs, n_steps, seed, action_rng_seed=0, low=-0.05, high=0.15, **kwargs):
     """Step the vector env and num_envs single envs with the same random actions; compare everything."""
-    venv = ForceTrackingVectorEnv(num_envs, scenario=scenario)
+    venv = ForceTrackingVectorEnv(num_envs, scenario=scenario, **kwargs)
     specs = scenario if isinstance(scenario, list) else [scenario] * num_envs
-    envs = [gym.make("FTI/ForceTracking-v0", scenario=s).unwrapped for s in specs]
+    envs = [gym.make("FTI/ForceTracking-v0", scenario=s, **kwargs).unwrapped for s in specs]
     obs_v, info_v = venv.reset(seed=seed)
     ended = [False] * num_envs
     for i, env in enumerate(envs):
@@ -84,6 +84,12 @@ def _same(i, t, obs, r, term, trunc, info, obs_v, r_v, term_v, trunc_v, info_v):
 def test_sub_envs_equal_single_envs_across_autoreset(scenario):
     # 300 control steps per episode: 700 steps cross two autoresets of every sub-env
     assert _run_both(scenario, 3, 700, seed=11) == (6, [])
+
+
+def test_env_arguments_reach_every_sub_env():
+    kwargs = {"inner_loop": {"k_x_per_s": 40.0, "k_v_per_s": 200.0}, "x_dc_scale_m": 0.1, "de_f_cutoff_hz": 30.0,
+              "smooth_weight": 0.5, "termination_penalty": 10.0}
+    _run_both(SWITCH, 2, 120, seed=2, low=-0.3, high=0.3, **kwargs)
 
 
 def test_family_draws_per_sub_env():
