@@ -37,7 +37,7 @@ from baselines.impedance_filter import ImpedanceFilter
 from baselines.pure_impedance import PureImpedance, PureImpedanceGains
 from fti.plant_checks import arm_normal_mass_kg, static_press
 from fti.studies.sampled_loop import paper_dt_s
-from fti.studies.sampled_stability import arm_scenario, classify_episode
+from fti.studies.sampled_stability import arm_scenario, classify_episode, run_controller_on_arm
 from fti_env.ideal_plant import IdealPlant
 from fti_env.validation import ConfigError, positive
 
@@ -204,19 +204,8 @@ def pure_impedance_onset(k_e_values, control_hz: int | None = None, duration_s: 
         kx, kv = env.unwrapped.inner.k_x, env.unwrapped.inner.k_v
         for k_e in k_e_values:
             cfg = arm_scenario(positive("k_e_values[]", k_e), control_hz, duration_s)
-            obs, _ = env.reset(seed=0, options={"scenario": cfg})
-            u = env.unwrapped
-            ctrl = PureImpedance(g)
-            ctrl.reset(u.dt, u.x_dc_scale_m)
-            forces, reason = [], None
-            while True:
-                obs, _, term, trunc, info = env.step(ctrl.act(obs))
-                forces.append(info["f_true_n"])
-                if term:
-                    reason = info["termination_reason"]
-                if term or trunc:
-                    break
-            ep = {"terminated": reason is not None, "f_n": np.array(forces)}
+            ep = run_controller_on_arm(PureImpedance(g), cfg, env=env)
+            reason = ep["reason"]
             f = ep["f_n"]
             tail = f[-max(4, len(f) // 4):]
             rho_ideal, rho_inner = pure_impedance_spectral_radii(g, k_e, 1.0 / control_hz, lam, kx, kv)

@@ -58,40 +58,36 @@ def _make_env(scenario_cfg: dict):
     return gym.make("FTI/ForceTracking-v0", scenario=scenario_cfg)
 
 
-def run_arm_episode(gains: LeeBussGains, scenario_cfg: dict, seed: int = 0, env=None) -> dict:
-    """One episode of LeeBuss on ``FTI/ForceTracking-v0``; returns steps, termination and the force trace.
+def run_controller_on_arm(controller, scenario_cfg: dict, seed: int = 0, env=None) -> dict:
+    """One episode of ``controller`` on ``FTI/ForceTracking-v0`` (:func:`fti.rollout.run_episode`): steps,
+    termination and the force trace.
 
-    The controller contract of :mod:`baselines.controller` (``reset`` then ``act`` per
-    step; LeeBuss starts its filter at the tool, x_c(0) = x(0) = x_e, the just-contact
-    start). ``env``: an env to reuse (reset with ``options={"scenario": scenario_cfg}``);
-    by default a new one. ``first_saturated_step``: the first step whose x_dc reached the
-    action limit ``x_dc_scale_m`` (None if none).
+    ``env``: an env to reuse (reset with ``options={"scenario": scenario_cfg}``); by default a
+    new one. ``first_saturated_step``: the first step whose x_dc (the controller's, before the
+    env's clip) reached the action limit ``x_dc_scale_m`` (None if none).
     """
+    from fti.rollout import run_episode
+
     own = env is None
     if own:
         env = _make_env(scenario_cfg)
     try:
-        obs, info = env.reset(seed=seed, options={"scenario": scenario_cfg})
+        tr = run_episode(env, controller, seed=seed, scenario=scenario_cfg)
         u = env.unwrapped
-        ctrl = LeeBuss(_gains(gains))
-        ctrl.reset(u.dt, u.x_dc_scale_m)
-        forces, reason, steps, first_clip = [], None, 0, None
-        while True:
-            obs, _, terminated, truncated, info = env.step(ctrl.act(obs))
-            steps += 1
-            forces.append(info["f_true_n"])
-            if first_clip is None and abs(ctrl.x_dc) >= u.x_dc_scale_m:
-                first_clip = steps
-            if terminated:
-                reason = info["termination_reason"]
-                break
-            if truncated:
-                break
-        return {"steps": steps, "n_steps_max": u.scenario.n_control_steps, "terminated": reason is not None,
-                "reason": reason, "f_n": np.array(forces), "first_saturated_step": first_clip}
+        clipped = np.nonzero(np.abs(tr["ctrl_x_dc_m"][1:]) >= u.x_dc_scale_m)[0]
+        reason = tr.termination_reason
+        return {"steps": len(tr["t_s"]) - 1, "n_steps_max": u.scenario.n_control_steps,
+                "terminated": reason is not None, "reason": reason, "f_n": tr["f_true_n"][1:],
+                "first_saturated_step": int(clipped[0]) + 1 if len(clipped) else None}
     finally:
         if own:
             env.close()
+
+
+def run_arm_episode(gains: LeeBussGains, scenario_cfg: dict, seed: int = 0, env=None) -> dict:
+    """:func:`run_controller_on_arm` for LeeBuss with ``gains`` (it starts its filter at the tool,
+    x_c(0) = x(0) = x_e, the just-contact start)."""
+    return run_controller_on_arm(LeeBuss(_gains(gains)), scenario_cfg, seed=seed, env=env)
 
 
 def classify_episode(ep: dict) -> str:
