@@ -7,7 +7,7 @@ Each key is a ``[low, high]`` range, drawn uniformly (``*_scale`` keys log-unifo
 |-----|-----------------|------|
 | ``payload_kg`` | mass added to the tool body (``model.body_mass``) | kg |
 | ``joint_damping_scale`` | factor on the arm's joint damping (``model.dof_damping``) | - |
-| ``inner_gain_scale`` | factor on the inner loop's gains k_x and k_v (``InnerLoop``) | - |
+| ``inner_gain_scale`` | factor on the inner loop's gains k_x and k_v (``env.set_inner_loop_gains``) | - |
 | ``sensor_noise_std_n`` | the scenario's sensor noise std | N |
 | ``sensor_bias_n`` | the scenario's sensor bias | N |
 
@@ -83,11 +83,12 @@ class PlantRandomizer:
         self.tool_body = m.site_bodyid[m.site("tool_tip").id]
         self.mass0 = float(m.body_mass[self.tool_body])
         self.damping0 = m.dof_damping[:N_JOINTS].copy()
-        self.k_x0, self.k_v0 = env.inner.k_x, env.inner.k_v
+        self.gains0 = env.inner.gains.to_config()  # fti_env.arm.InnerLoopGains
+        self.k_x0, self.k_v0 = self.gains0["k_x_per_s"], self.gains0["k_v_per_s"]
 
     def apply(self, draw: dict) -> None:
         m = self.env.model
         m.body_mass[self.tool_body] = self.mass0 + draw.get("payload_kg", 0.0)
         m.dof_damping[:N_JOINTS] = self.damping0 * draw.get("joint_damping_scale", 1.0)
         g = draw.get("inner_gain_scale", 1.0)
-        self.env.inner.k_x, self.env.inner.k_v = self.k_x0 * g, self.k_v0 * g
+        self.env.set_inner_loop_gains({**self.gains0, "k_x_per_s": self.k_x0 * g, "k_v_per_s": self.k_v0 * g})

@@ -12,7 +12,8 @@ never reads: ``eval_freq`` (env steps between evaluations), ``n_eval_episodes`` 
 
 A run writes ``runs/<algo>/<id>/`` (id ``seed<seed>`` unless ``--run-dir``):
 ``config.yml`` (the run record: algo, seed, env id, the env's settings and fti's),
-``versions.json``, ``monitor/`` (``Monitor`` CSVs), ``tb/`` (TensorBoard: SB3's scalars
+``versions.json``, ``monitor/`` (``Monitor`` CSVs; an env id with a native vector env, its
+``vector_entry_point``, trains on it through :mod:`agents.sb3_vec_env`, else on SB3's ``DummyVecEnv``), ``tb/`` (TensorBoard: SB3's scalars
 plus, at every evaluation, ``fti/force_rmse_n``, ``fti/score``, ``fti/failure_rate`` and
 ``fti/termination/<reason>`` on the eval scenarios), ``curves.jsonl`` (the same numbers,
 one line per evaluation, for :mod:`agents.learning_curves`), ``checkpoints/``
@@ -153,6 +154,7 @@ def train(algo: str, config_path: Path, evaluator: Evaluator | None = None, seed
 
     ``provenance`` (software versions, git commit) is written to ``versions.json`` in the run dir.
     """
+    import gymnasium as gym
     import torch
     from stable_baselines3 import PPO, SAC
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
@@ -177,8 +179,17 @@ def train(algo: str, config_path: Path, evaluator: Evaluator | None = None, seed
     (run / "config.yml").write_text(yaml.safe_dump(record, sort_keys=False))
     (run / "versions.json").write_text(json.dumps(provenance or {}, indent=1))
 
-    venv = make_vec_env(env_id, n_envs=n_envs, seed=seed, env_kwargs=env_kwargs, vec_env_cls=DummyVecEnv,
-                        monitor_dir=str(run / "monitor"))
+    if gym.spec(env_id).vector_entry_point is not None:  # a native (batched) vector env: helper E's adapter
+        from stable_baselines3.common.vec_env import VecMonitor
+
+        from agents.sb3_vec_env import make_sb3_vec_env
+
+        (run / "monitor").mkdir(exist_ok=True)
+        venv = VecMonitor(make_sb3_vec_env(env_id, n_envs, seed=seed, env_kwargs=env_kwargs),
+                          filename=str(run / "monitor" / "vec"))
+    else:
+        venv = make_vec_env(env_id, n_envs=n_envs, seed=seed, env_kwargs=env_kwargs, vec_env_cls=DummyVecEnv,
+                            monitor_dir=str(run / "monitor"))
     norm = cfg.get("normalize", False)
     ckpt = _latest_checkpoint(run) if resume else None
     if norm is not False:
