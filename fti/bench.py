@@ -168,7 +168,119 @@ def measure_ppo(scenario: str = "random/train", n_envs=(1, 8), rollout: int = 10
             "ppo_decisions_per_s": med, "ratio_to_first": {k: v / base for k, v in med.items()}, "runs": rates}
 
 
-if __name__ == "__main__":  # python -m fti.bench: the PPO measurement (fti bench times the envs)
-    import json
+def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) -> dict:
+    """How to step N arms: control steps/s (summed over arms) of the ways this MuJoCo offers, from the same
+    pressing state, interleaved, medians: one MjData in a loop (the raw rate); N datas in a Python loop;
+    the same split over 2 Python threads (only faster if ``mj_step`` releases the GIL); ``mujoco.rollout``
+    (its thread pool) over one control period at fixed ctrl; ``mujoco.batch.Batch`` (persistent rows,
+    its thread pool), which the vector env uses. Plus a GIL probe: ``mj_step``'s time with a pure-Python
+    thread spinning beside it (x1 if the GIL is released and a core is free, about x2 if not)."""
+    import copy
+    import threading
 
-    print(json.dumps(measure_ppo()))
+    import mujoco.batch
+    from mujoco import rollout
+
+    n = as_int("num_envs", num_envs, low=2)
+    env = gym.make("FTI/ForceTracking-v0", scenario="paper/fig6").unwrapped
+    env.reset(seed=0)
+    for _ in range(300):
+        env.step(np.array([ACTION], np.float32))
+    m, d0, S = env.model, env.data, env.scenario.substeps
+    d = copy.copy(d0)
+    models = [copy.copy(m) for _ in range(n)]
+    datas = [copy.copy(d0) for _ in range(n)]
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    state = np.zeros((n, mujoco.mj_stateSize(m, spec)))
+    for i in range(n):
+        mujoco.mj_getState(m, datas[i], state[i], spec)
+    ctrl = np.tile(d0.ctrl, (n, S, 1))
+    out_state = np.zeros((n, S, state.shape[1]))
+    out_sens = np.zeros((n, S, m.nsensordata))
+    pools = {k: rollout.Rollout(nthread=k) for k in (1, 2)}
+    scratch = {k: [mujoco.MjData(m) for _ in range(k)] for k in (1, 2)}
+    batches = {}
+    for k in (1, 2):
+        b = mujoco.batch.Batch(m, n, nthread=k, persistent=True)
+        b.state[:] = 0.0
+        for i in range(n):
+            b.qpos[i], b.qvel[i], b.ctrl[i] = d0.qpos, d0.qvel, d0.ctrl
+        b.forward()
+        batches[k] = b
+    rounds = max(1, n_steps // n)
+
+    def raw():
+        for _ in range(n_steps):
+            mujoco.mj_step(m, d, S)
+        return n_steps
+
+    def loop(lo=0, hi=n):
+        for _ in range(rounds):
+            for j in range(lo, hi):
+                mujoco.mj_step(models[j], datas[j], S)
+        return rounds * (hi - lo)
+
+    def threads():
+        ts = [threading.Thread(target=loop, args=(0, n // 2)), threading.Thread(target=loop, args=(n // 2, n))]
+        for t in ts:
+            t.start()
+        for t in ts:
+            t.join()
+        return rounds * (n // 2) * 2
+
+    def roll(k):
+        for _ in range(rounds):
+            pools[k].rollout(models, scratch[k], state, ctrl, nstep=S, state=out_state, sensordata=out_sens,
+                             skip_checks=True)
+            state[:] = out_state[:, -1]
+        return rounds * n
+
+    def batch(k):
+        for _ in range(rounds):
+            batches[k].step(nstep=S, stage=mujoco.mjtStage.mjSTAGE_VEL)
+        return rounds * n
+
+    ways = {"raw_one_data": raw, "loop_n_datas": loop, "python_threads_2": threads,
+            "rollout_nthread_1": lambda: roll(1), "rollout_nthread_2": lambda: roll(2),
+            "batch_nthread_1": lambda: batch(1), "batch_nthread_2": lambda: batch(2)}
+    rates: dict[str, list] = {k: [] for k in ways}
+    spin_ratio = []
+    for _ in range(repeats):
+        for name, fn in ways.items():
+            t0 = time.perf_counter()
+            done = fn()
+            rates[name].append(done / (time.perf_counter() - t0))
+        t0 = time.perf_counter()
+        raw()
+        alone = time.perf_counter() - t0
+        stop = [False]
+
+        def spin():
+            x = 0
+            while not stop[0]:
+                x += 1
+
+        t = threading.Thread(target=spin)
+        t.start()
+        t0 = time.perf_counter()
+        raw()
+        spin_ratio.append((time.perf_counter() - t0) / alone)
+        stop[0] = True
+        t.join()
+    for p in pools.values():
+        p.close()
+    med = {k: statistics.median(v) for k, v in rates.items()}
+    return {"num_envs": n, "substeps": S, "repeats": repeats, "cpu_count": os.cpu_count(),
+            "load_average_1min": os.getloadavg()[0], "control_steps_per_s": med,
+            "ratio_to_raw": {k: v / med["raw_one_data"] for k, v in med.items()},
+            "mj_step_slowdown_with_python_thread": statistics.median(spin_ratio), "runs": rates}
+
+
+if __name__ == "__main__":  # python -m fti.bench [ppo|backends]: the measurements beside `fti bench`
+    import json
+    import sys
+
+    what = sys.argv[1] if len(sys.argv) > 1 else "ppo"
+    if what not in ("ppo", "backends"):
+        raise SystemExit(f"usage: python -m fti.bench [ppo|backends], got {what!r}")
+    print(json.dumps(measure_ppo() if what == "ppo" else measure_backends()))
