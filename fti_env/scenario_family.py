@@ -31,6 +31,7 @@ from fti_env.validation import ConfigError, as_float, check_keys, choice, float_
 from fti_env.wall_profile import profile_class
 
 X_E_NOMINAL_M = 0.4
+MAX_DRAWS = 100
 _FAMILY_KEYS = ["k_e_n_per_m", "stiffness_switch_probability", "stiffness_switch_ratio", "profiles", "f_d_n", "force_kinds",
                 "x_e_offset_m", "x_d_depth_m", "noise_probability", "noise_std_n"]
 
@@ -96,7 +97,18 @@ class ScenarioFamily:
             raise ConfigError(msg if msg.startswith(source) else f"{source}: {msg}") from None
 
     def sample(self, rng: np.random.Generator, name: str | None = None) -> Scenario:
-        """Draw one concrete scenario from the family."""
+        """Draw one concrete scenario from the family. A draw that the scenario checks refuse (the
+        physical feasibility rules of :mod:`fti_env.feasibility`) is drawn again, up to MAX_DRAWS
+        times: the family is its ranges conditioned on feasibility (of 4000 draws, random/train has
+        none refused, random/test 4: a large f_d into a soft wall pushes the tool out of the workspace)."""
+        for _ in range(MAX_DRAWS):
+            try:
+                return Scenario.from_config(self._draw(rng, name), source=self.name)
+            except ConfigError as exc:
+                last = exc
+        raise ConfigError(f"{self.name}: no valid draw in {MAX_DRAWS} tries; the last: {last}")
+
+    def _draw(self, rng: np.random.Generator, name: str | None) -> dict:
         duration = float(self.base.get("duration_s", Scenario.duration_s))
         lo, hi = self.k_e_n_per_m
         k_e = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
@@ -123,7 +135,7 @@ class ScenarioFamily:
             "x_d_m": X_E_NOMINAL_M + float(rng.uniform(*self.x_d_depth_m)),
             "sensor": sensor,
         }
-        return Scenario.from_config(cfg, source=self.name)
+        return cfg
 
 
 def _profile_ranges(cfg) -> dict[str, dict]:

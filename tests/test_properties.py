@@ -187,8 +187,7 @@ def test_random_actions_keep_observations_and_rewards_finite(cfg, actions, seed)
     env.close()
 
 
-@pytest.mark.parametrize("family", ["random/train", pytest.param("random/test", marks=pytest.mark.xfail(
-    strict=True, reason="draw 112: f_d 88 N into k_e 423 N/m leaves the workspace; ScenarioFamily.sample to redraw"))])
+@pytest.mark.parametrize("family", ["random/train", "random/test"])
 def test_family_draws_always_load(family):
     """A family draw is a feasible scenario, never a ConfigError raised inside env.reset: 2000 draws."""
     from fti_env.scenario_catalog import load_scenario

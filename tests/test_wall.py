@@ -253,3 +253,25 @@ def test_max_slope_and_offset_against_a_dense_sweep(cfg):
     assert p.max_abs_slope() >= np.max(numeric) - 1e-6
     if cfg["kind"] not in ("flat",) and np.max(numeric) > 0:  # and it is attained on [0, 0.4] here
         assert p.max_abs_slope() == pytest.approx(np.max(numeric), rel=1e-4)
+
+
+def _family_with(tmp_path, **family):
+    cfg = read_yaml(config_path("scenarios") / "random" / "train.yaml")
+    cfg["family"].update(family)
+    path = tmp_path / "fam.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return str(path)
+
+
+def test_family_redraws_what_the_feasibility_rules_refuse(tmp_path):
+    """f_d drawn in [200, 320] N with force kind constant: draws at or above the 300 N safety limit are
+    refused by the scenario checks and drawn again, so every member the family returns is below it."""
+    fam = load_scenario(_family_with(tmp_path, f_d_n=[200.0, 320.0], force_kinds=["constant"]))
+    rng = np.random.default_rng(1)
+    levels = [fam.sample(rng).force.max_n() for _ in range(40)]
+    assert max(levels) < 300.0 and min(levels) >= 200.0
+
+
+def test_family_with_no_feasible_draw_is_a_clear_error(tmp_path):
+    with pytest.raises(ConfigError, match=r"no valid draw in 100 tries; the last: .*f_d"):
+        load_scenario(_family_with(tmp_path, f_d_n=[400.0, 500.0], force_kinds=["constant"]))

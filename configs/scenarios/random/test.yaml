@@ -3,14 +3,14 @@ description: "Held-out family: wider ranges (k_e beyond training on both sides, 
 family:
   k_e_n_per_m: [7.0e+2, 2.0e+5]          # log-uniform
   stiffness_switch_probability: 0.25
-  stiffness_switch_ratio: [0.5, 2.0]   # new / old k_e, log-uniform: a jump at fixed penetration scales f by it
+  stiffness_switch_ratio: [0.4, 2.5]   # new / old k_e, log-uniform: a jump at fixed penetration scales f by it
   profiles:                            # kind: {parameter: [low, high] (uniform) | value (fixed)}; kind uniform
     flat: {}
-    indent: {depth_m: [0.002, 0.01], center_m: [0.1, 0.3], half_width_m: [0.05, 0.1]}
-    burr: {height_m: [0.001, 0.005], center_m: [0.1, 0.3], half_width_m: [0.05, 0.1]}
-    tilt: {slope: [-0.05, 0.05]}
-    sinusoid: {amplitude_m: [0.0005, 0.003], wavelength_m: [0.08, 0.2], phase_rad: [0.0, 6.283185307179586]}
-    step: {height_m: [0.001, 0.003], position_m: [0.1, 0.3]}
+    indent: {depth_m: [0.002, 0.015], center_m: [0.08, 0.32], half_width_m: [0.04, 0.12]}
+    burr: {height_m: [0.001, 0.0075], center_m: [0.08, 0.32], half_width_m: [0.04, 0.12]}
+    tilt: {slope: [-0.075, 0.075]}
+    sinusoid: {amplitude_m: [0.0005, 0.0045], wavelength_m: [0.06, 0.25], phase_rad: [0.0, 6.283185307179586]}
+    step: {height_m: [0.001, 0.0045], position_m: [0.08, 0.32], ramp_slope: [0.05, 0.15]}
   f_d_n: [15.0, 90.0]
   force_kinds: [constant, step, ramp, sine]
   x_e_offset_m: [-0.015, 0.015]
