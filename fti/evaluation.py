@@ -52,6 +52,7 @@ from fti.rollout import run_episode
 from fti.score import SCORE_VERSION, aggregate, episode_score, reference_rms_n
 from fti.suites import Suite, is_deterministic, suite_hash
 from fti_env.scenario import Scenario
+from fti_env.validation import as_int, choice
 
 RESULTS_FORMAT = 2
 _ENV = None
@@ -94,6 +95,11 @@ def run_one(controller_spec: str, scenario_cfg: dict, seed: int) -> dict:
     """One scored episode (picklable in and out, for the process pool)."""
     scenario = Scenario.from_config(scenario_cfg, source=scenario_cfg.get("name", "scenario"))
     trace = run_episode(shared_env(), resolve_controller(controller_spec), seed=seed, scenario=scenario)
+    return episode_record(controller_spec, scenario, seed, trace)
+
+
+def episode_record(controller_spec: str, scenario: Scenario, seed: int, trace) -> dict:
+    """The scored record of one episode's trace (whichever backend played it)."""
     m = trace_metrics(trace, scenario)
     return {"scenario": scenario.name, "seed": seed, "controller": controller_spec,
             "score": episode_score(m["force_rmse"], reference_rms_n(scenario), m["failed"]),
@@ -101,14 +107,25 @@ def run_one(controller_spec: str, scenario_cfg: dict, seed: int) -> dict:
             "trace": {k: v.astype(np.float32) for k, v in trace.signals.items()}}
 
 
+BACKENDS = ("pool", "batched")
+
+
 def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool = False,
-             desc: str = "episodes") -> list[dict]:
-    """Run (controller spec, scenario config, seed) jobs; one :func:`run_one` record per job, in job order."""
+             desc: str = "episodes", backend: str = "pool", batch_size: int = 64) -> list[dict]:
+    """Run (controller spec, scenario config, seed) jobs; one :func:`run_one` record per job, in job order.
+
+    ``backend="pool"``: one episode after another, or a process pool with ``workers > 1``;
+    ``"batched"``: up to ``batch_size`` episodes at once on the batched plant
+    (:mod:`fti.batched_rollout`; episodes grouped by rates and length), the same records."""
     from tqdm import tqdm
 
+    backend = choice("backend", backend, BACKENDS)
+    batch_size = as_int("batch_size", batch_size, low=1)
     bar = tqdm(total=len(jobs), desc=desc, disable=not progress, unit="ep")
     records = []
-    if workers > 1 and len(jobs) > 1:
+    if backend == "batched":
+        records = _run_batched(jobs, batch_size, bar)
+    elif workers > 1 and len(jobs) > 1:
         # spawn, not fork: a forked child of a process that has loaded torch (learned policies) can deadlock
         with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
             for rec in pool.map(run_one, *zip(*jobs)):
@@ -119,6 +136,26 @@ def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool
             records.append(run_one(*job))
             bar.update()
     bar.close()
+    return records
+
+
+def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar) -> list[dict]:
+    from fti.batched_rollout import run_episodes
+
+    scenarios = [Scenario.from_config(cfg, source=cfg.get("name", "scenario")) for _, cfg, _ in jobs]
+    groups: dict[tuple[int, int], list[int]] = {}
+    for i, sc in enumerate(scenarios):  # one batch steps at one rate; similar lengths idle least
+        groups.setdefault((sc.control_hz, sc.physics_hz), []).append(i)
+    records: list = [None] * len(jobs)
+    for idx in groups.values():
+        idx.sort(key=lambda i: scenarios[i].n_control_steps)
+        for start in range(0, len(idx), batch_size):
+            chunk = idx[start:start + batch_size]
+            traces = run_episodes([resolve_controller(jobs[i][0]) for i in chunk], [scenarios[i] for i in chunk],
+                                  [jobs[i][2] for i in chunk])
+            for i, trace in zip(chunk, traces):
+                records[i] = episode_record(jobs[i][0], scenarios[i], jobs[i][2], trace)
+            bar.update(len(chunk))
     return records
 
 
@@ -183,7 +220,7 @@ def summarize(episodes: list[dict], runs: list[str]) -> dict:
 
 
 def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] | None = None, workers: int = 1,
-             progress: bool = True, label: str | None = None) -> tuple[dict, list[dict]]:
+             progress: bool = True, label: str | None = None, backend: str = "pool") -> tuple[dict, list[dict]]:
     """Run and score the plan for every run in ``controller_specs``; returns (results dict, traces per episode).
 
     ``label`` names a method of several runs (required then); one spec is its own label.
@@ -202,7 +239,7 @@ def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] |
     jobs = [(spec, sc.to_config(), seed) for spec in runs for sc, seed in plan]
     t0 = time.perf_counter()
     name = label or runs[0]
-    episodes = run_jobs(jobs, workers=workers, progress=progress, desc=f"{name} on {suite.name}")
+    episodes = run_jobs(jobs, workers=workers, progress=progress, desc=f"{name} on {suite.name}", backend=backend)
     for i, ep in enumerate(episodes):
         ep["run"] = i // len(plan)
     traces = [ep.pop("trace") for ep in episodes]
