@@ -73,6 +73,9 @@ running env continues identically.
 
 ## Version History
 
+- v0, benchmark v2 revision (the suites' version bumped with it): the wall is refreshed before every
+  physics substep, so the applied and the reported force agree at stiffness switches and profile
+  kinks; the step profile is a ramp; stricter action checks; ``inner_loop`` gains argument.
 - v0: first release.
 """
 
