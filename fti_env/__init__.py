@@ -20,7 +20,8 @@ __version__ = "0.1.0"
 
 register(id="FTI/ForceTracking-v0", entry_point="fti_env.force_tracking_v0:ForceTrackingEnv",
          vector_entry_point="fti_env.vector_env:ForceTrackingVectorEnv")
-register(id="FTI/ForceTracking-v1", entry_point="fti_env.force_tracking_v1:ForceTrackingEnvV1")
+register(id="FTI/ForceTracking-v1", entry_point="fti_env.force_tracking_v1:ForceTrackingEnvV1",
+         vector_entry_point="fti_env.vector_env:ForceTrackingVectorEnvV1")
 # v0 is the benchmark's frozen scoring env, not superseded by v1 (another reward for training):
 # silence Gymnasium's "out of date, consider upgrading" warning for it alone
 warnings.filterwarnings("ignore", message=r".*FTI/ForceTracking-v0 is out of date", category=DeprecationWarning)

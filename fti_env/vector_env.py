@@ -46,6 +46,7 @@ from fti_env import observation as obs_layout
 from fti_env.arm import N_JOINTS, InnerLoopGains, solve_start_pose
 from fti_env.batched_plant import BatchedInnerLoop, CpuPhysics, SensorBank
 from fti_env.force_sensor import ForceSensor
+from fti_env import force_tracking_v1 as v1
 from fti_env.force_tracking_v0 import MAX_JOINT_SPEED_RAD_S
 from fti_env.mj_batched import object_velocity
 from fti_env.scenario import Scenario
@@ -274,7 +275,7 @@ class ForceTrackingVectorEnv(VectorEnv):
         self._autoreset[ids] = False
         self._started = True
         zero = np.zeros(n)
-        return self._obs.copy(), self._infos(ids, zero, zero, zero, np.zeros(n, bool), None)
+        return self._observations(), self._infos(ids, zero, zero, zero, np.zeros(n, bool), None)
 
     def _reset_ids(self, ids: np.ndarray, seeds: list) -> None:
         q0 = np.zeros((len(ids), N_JOINTS))
@@ -324,7 +325,7 @@ class ForceTrackingVectorEnv(VectorEnv):
                            reasons)
         self._autoreset = terminated | truncated
         all_ids = np.arange(n)
-        return (self._obs.copy(), rewards, terminated, truncated,
+        return (self._observations(), rewards, terminated, truncated,
                 self._infos(all_ids, r_force, r_smooth, r_term, clipped, reasons))
 
     def _step_ids(self, ids, a_raw, rewards, terminated, truncated, r_force, r_smooth, r_term, clipped, reasons):
@@ -396,13 +397,21 @@ class ForceTrackingVectorEnv(VectorEnv):
         rf = -np.minimum(np.abs(f_d - f_true) / f_d, 2.0)
         step = (a - self.last_action[ids]).tolist()  # squared with libm's pow, as Python's ** (numpy's x*x differs)
         rs = -self.smooth_weight * np.fromiter(map(math.pow, step, [2.0] * len(step)), float, len(step))
-        rt = np.where(term, -self.termination_penalty, 0.0)
+        rt = np.where(term, self._terminal_reward(ids, k), 0.0)
         self.last_action[ids] = a
         rewards[ids] = rf + rs + rt
         terminated[ids], truncated[ids] = term, trunc
         r_force[ids], r_smooth[ids], r_term[ids] = rf, rs, rt
         clipped[ids] = a != a_raw
         reasons[ids] = reason
+
+    def _terminal_reward(self, ids: np.ndarray, k: np.ndarray) -> np.ndarray | float:
+        """reward_terminal of sub-envs ``ids`` terminating after step k (v0: the penalty)."""
+        return -self.termination_penalty
+
+    def _observations(self) -> np.ndarray:
+        """What reset and step return (v0: the observation layout itself)."""
+        return self._obs.copy()
 
     def _infos(self, ids, r_force, r_smooth, r_term, clipped, reasons) -> dict:
         """Gymnasium's vector info: one array per key over all sub-envs, ``_key`` True where set (``ids``);
@@ -451,3 +460,27 @@ def make_vector_env(num_envs: int, **kwargs) -> ForceTrackingVectorEnv:
     """The ``vector_entry_point`` of ``FTI/ForceTracking-v0`` (``gymnasium.make_vec`` passes ``num_envs``)."""
     return ForceTrackingVectorEnv(num_envs=num_envs, **kwargs)
 
+
+
+class ForceTrackingVectorEnvV1(ForceTrackingVectorEnv):
+    """``FTI/ForceTracking-v1`` (:mod:`fti_env.force_tracking_v1`) on the batched plant: v0's sub-envs with
+    v1's terminal reward (the penalty plus the worst return the rest of the episode could earn) and its
+    optional normalised observation (:func:`fti_env.observation.normalize`)."""
+
+    def __init__(self, num_envs: int, scenario: Any = "paper/fig6", x_dc_scale_m: float = 0.2,
+                 de_f_cutoff_hz: float = 50.0, smooth_weight: float = 1.0, termination_penalty: float = 1.0,
+                 normalize_obs: bool = False, nthread: int = 1, render_mode: str | None = None,
+                 inner_loop: Any = None):
+        if not isinstance(normalize_obs, bool):
+            raise ConfigError(f"normalize_obs: expected true or false, got {normalize_obs!r}")
+        super().__init__(num_envs, scenario=scenario, x_dc_scale_m=x_dc_scale_m, de_f_cutoff_hz=de_f_cutoff_hz,
+                         smooth_weight=smooth_weight, termination_penalty=termination_penalty, nthread=nthread,
+                         render_mode=render_mode, inner_loop=inner_loop)
+        self.normalize_obs = normalize_obs
+
+    def _terminal_reward(self, ids: np.ndarray, k: np.ndarray) -> np.ndarray:
+        per_step = v1.WORST_FORCE_REWARD + self.smooth_weight * v1.MAX_ACTION_JUMP**2
+        return -self.termination_penalty + -(self.n_steps[ids] - k) * per_step
+
+    def _observations(self) -> np.ndarray:
+        return obs_layout.normalize(self._obs, self.x_dc_scale_m) if self.normalize_obs else self._obs.copy()

@@ -39,11 +39,13 @@ INDENT = _short("paper/fig9", name="indent", wall={
     "profile": {"kind": "indent", "depth_m": 0.002, "center_m": 0.03, "half_width_m": 0.02}})
 
 
-def _run_both(scenario, num_envs, n_steps, seed, action_rng_seed=0, low=-0.05, high=0.15, **kwargs):
+def _run_both(scenario, num_envs, n_steps, seed, action_rng_seed=0, low=-0.05, high=0.15,
+              env_id="FTI/ForceTracking-v0", **kwargs):
     """Step the vector env and num_envs single envs with the same random actions; compare everything."""
-    venv = ForceTrackingVectorEnv(num_envs, scenario=scenario, **kwargs)
+    venv = gym.make_vec(env_id, num_envs=num_envs, vectorization_mode="vector_entry_point", scenario=scenario,
+                        **kwargs)
     specs = scenario if isinstance(scenario, list) else [scenario] * num_envs
-    envs = [gym.make("FTI/ForceTracking-v0", scenario=s, **kwargs).unwrapped for s in specs]
+    envs = [gym.make(env_id, scenario=s, **kwargs).unwrapped for s in specs]
     obs_v, info_v = venv.reset(seed=seed)
     ended = [False] * num_envs
     for i, env in enumerate(envs):
@@ -90,6 +92,14 @@ def test_env_arguments_reach_every_sub_env():
     kwargs = {"inner_loop": {"k_x_per_s": 40.0, "k_v_per_s": 200.0}, "x_dc_scale_m": 0.1, "de_f_cutoff_hz": 30.0,
               "smooth_weight": 0.5, "termination_penalty": 10.0}
     _run_both(SWITCH, 2, 120, seed=2, low=-0.3, high=0.3, **kwargs)
+
+
+@pytest.mark.parametrize("normalize_obs", [False, True])
+def test_v1_sub_envs_equal_single_v1_envs(normalize_obs):
+    # v1's terminal reward (penalty + worst rest return) on early ends; its normalised observation
+    n_resets, reasons = _run_both([FLAT_NOISY, SWITCH], 2, 350, seed=5, low=-1.0, high=1.0,
+                                  env_id="FTI/ForceTracking-v1", normalize_obs=normalize_obs)
+    assert reasons
 
 
 def test_family_draws_per_sub_env():
