@@ -127,12 +127,13 @@ def format_report(r: dict) -> str:
     return "\n".join(lines)
 
 
-def measure_ppo(scenario: str = "random/train", n_envs=(1, 8), rollout: int = 1024, updates: int = 3,
-                repeats: int = 3) -> dict:
+def measure_ppo(scenario: str = "random/train", n_envs=(1, 8, 64), rollout: int = 2048, updates: int = 3,
+                repeats: int = 3, dummy_n_envs=(8, 64)) -> dict:
     """PPO decisions (env steps) per second on ``FTI/ForceTracking-v0``, timing ``learn`` over ``updates``
     rollouts of ``rollout`` decisions each (the same hyperparameters at every n_envs; n_steps =
     rollout / n_envs), interleaved ``repeats`` times: n_envs = 1 on SB3's DummyVecEnv over the single env,
-    n_envs > 1 on the vector env through :mod:`agents.sb3_vec_env`."""
+    n_envs > 1 on the vector env through :mod:`agents.sb3_vec_env`, and each of ``dummy_n_envs`` on
+    DummyVecEnv over that many single envs (``dummy<n>`` in the results), for comparison."""
     from stable_baselines3 import PPO
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import DummyVecEnv
@@ -147,21 +148,23 @@ def measure_ppo(scenario: str = "random/train", n_envs=(1, 8), rollout: int = 10
     n_envs = [as_int("n_envs", n, low=1) for n in n_envs]
     rollout = as_int("rollout", rollout, low=max(n_envs))
     updates, repeats = as_int("updates", updates, low=1), as_int("repeats", repeats, low=1)
+    dummy_n_envs = [as_int("dummy_n_envs", n, low=1) for n in dummy_n_envs]
+    kwargs = {"scenario": scenario}
+    configs = [(str(n), n, n == 1) for n in n_envs] + [(f"dummy{n}", n, True) for n in dummy_n_envs]
     models = {}
-    for n in n_envs:
-        kwargs = {"scenario": scenario}
-        venv = (make_vec_env("FTI/ForceTracking-v0", n_envs=1, seed=0, env_kwargs=kwargs, vec_env_cls=DummyVecEnv)
-                if n == 1 else make_sb3_vec_env("FTI/ForceTracking-v0", n_envs=n, seed=0, env_kwargs=kwargs))
-        models[n] = PPO("MlpPolicy", venv, n_steps=rollout // n, batch_size=256, n_epochs=10, seed=0, device="cpu",
-                        policy_kwargs={"net_arch": [64, 64]}, verbose=0)
-        models[n].learn(rollout // n * n)  # warm up
-    rates: dict[str, list] = {str(n): [] for n in n_envs}
+    for label, n, dummy in configs:
+        venv = (make_vec_env("FTI/ForceTracking-v0", n_envs=n, seed=0, env_kwargs=kwargs, vec_env_cls=DummyVecEnv)
+                if dummy else make_sb3_vec_env("FTI/ForceTracking-v0", n_envs=n, seed=0, env_kwargs=kwargs))
+        models[label] = (n, PPO("MlpPolicy", venv, n_steps=rollout // n, batch_size=256, n_epochs=10, seed=0,
+                                device="cpu", policy_kwargs={"net_arch": [64, 64]}, verbose=0))
+        models[label][1].learn(rollout // n * n)  # warm up
+    rates: dict[str, list] = {label: [] for label in models}
     for _ in range(repeats):
-        for n, model in models.items():
+        for label, (n, model) in models.items():
             steps = rollout // n * n * updates
             t0 = time.perf_counter()
             model.learn(steps, reset_num_timesteps=False)
-            rates[str(n)].append(steps / (time.perf_counter() - t0))
+            rates[label].append(steps / (time.perf_counter() - t0))
     med = {k: statistics.median(v) for k, v in rates.items()}
     base = med[str(n_envs[0])]
     return {"scenario": scenario, "rollout": rollout, "updates": updates, "repeats": repeats,
