@@ -275,3 +275,49 @@ def test_family_redraws_what_the_feasibility_rules_refuse(tmp_path):
 def test_family_with_no_feasible_draw_is_a_clear_error(tmp_path):
     with pytest.raises(ConfigError, match=r"no valid draw in 100 tries; the last: .*f_d"):
         load_scenario(_family_with(tmp_path, f_d_n=[400.0, 500.0], force_kinds=["constant"]))
+
+
+def test_adding_a_kind_is_one_class_and_its_yaml_ranges(tmp_path):
+    """A raised-cosine bump registered here (and removed after) works in scenarios, families and the env."""
+    import dataclasses
+    from typing import ClassVar
+
+    from fti_env import wall_profile
+
+    @dataclasses.dataclass(frozen=True)
+    class Bump(WallProfile):
+        kind: ClassVar[str] = "bump"
+        LIMITS: ClassVar[dict] = {"height_m": {"low": 0.0, "high": 0.01}, "width_m": {"low": 0.05, "high": 0.4}}
+        height_m: float = 0.002
+        width_m: float = 0.1
+
+        def offset(self, s):
+            return -self.height_m * 0.5 * (1 - math.cos(2 * math.pi * s / self.width_m)) if 0 <= s <= self.width_m else 0.0
+
+        def slope(self, s):
+            w = self.width_m
+            return -self.height_m * math.pi / w * math.sin(2 * math.pi * s / w) if 0 <= s < w else 0.0
+
+        def kinks(self):
+            return ()
+
+        def max_abs_slope(self):
+            return self.height_m * math.pi / self.width_m
+
+    wall_profile.register_profile(Bump)
+    try:
+        fam = load_scenario(_family(tmp_path, {"bump": {"height_m": [0.001, 0.003], "width_m": 0.2}}))
+        sc = fam.sample(np.random.default_rng(0))
+        assert sc.wall.profile.kind == "bump" and sc.wall.profile.width_m == 0.2
+        assert 0.001 <= sc.wall.profile.height_m <= 0.003
+        assert Scenario.from_config(sc.to_config()) == sc
+        env = gym.make("FTI/ForceTracking-v0", scenario=sc)
+        env.reset(seed=0)
+        a = np.array([(sc.x_d_m - sc.wall.x_e_m - 0.001) / 0.2], np.float32)  # x_c 1 mm into the wall
+        for _ in range(100):
+            obs, _, term, _, info = env.step(a)
+            assert not term and np.all(np.isfinite(obs))
+        assert info["x_e_m"] == pytest.approx(sc.wall.x_e_m + sc.wall.profile.offset(info["s_m"]), abs=1e-12)
+    finally:
+        wall_profile._PROFILES.pop("bump")
+    assert "bump" not in profile_kinds()
