@@ -36,7 +36,10 @@ def cmd_run(args) -> int:
     from fti.rollout import run_episode
     from fti.video import record_episode
 
-    out = Path(args.out)
+    from fti import cli_args
+
+    out = cli_args.output_folder("--out", args.out)
+    cli_args.non_negative_int("--seed", args.seed)
     traces = {}
     for spec in args.controller:
         if args.video:
@@ -60,8 +63,11 @@ def cmd_plant(args) -> int:
 
 
 def cmd_bench(args) -> int:
+    from fti import cli_args
     from fti.bench import format_report, measure
 
+    if args.json:
+        cli_args.output_file("--json", args.json, suffix=".json")
     r = measure(args.scenario, n_steps=args.steps, repeats=args.repeats, num_envs=args.num_envs,
                 nthread=args.threads)
     if args.json == "-":  # bare --json: the one JSON object on stdout
@@ -81,8 +87,17 @@ def cmd_eval(args) -> int:
     from fti_env.scenario_catalog import load_scenario
     from fti_env.validation import ConfigError
 
+    from fti import cli_args
+    from fti.evaluation import sidecar
+
     if args.policy and args.controller:
         raise ConfigError("give either a controller or --policy, not both")
+    if args.scenario and args.suite:
+        raise ConfigError("give either --suite or --scenario, not both")
+    seeds = cli_args.seeds("--seeds", args.seeds)
+    workers = cli_args.workers("--workers", args.workers)
+    if args.scenario:
+        cli_args.distinct_paths("--scenario", args.scenario)
     specs = [f"policy:{p}" for p in args.policy] if args.policy else ([args.controller] if args.controller else [])
     if not specs:
         raise ConfigError("give a controller (e.g. lee_buss:tuned) or --policy ppo")
@@ -97,12 +112,14 @@ def cmd_eval(args) -> int:
         if bad:
             raise ConfigError(f"--scenario: {bad} are scenario families; give concrete scenario files")
         suite = Suite(name="custom:" + ",".join(s.name for s in scs), version=1, scenarios=tuple(scs),
-                      seeds=tuple(args.seeds or [0]))
+                      seeds=tuple(seeds or [0]))
     else:
-        suite = load_suite(args.suite)
-    results, traces = evaluate(specs if len(specs) > 1 else specs[0], suite, seeds=args.seeds,
-                               workers=args.workers, progress=not args.quiet, label=args.method)
-    out = Path(args.out or f"runs/results/{_slug(results['controller'])}__{_slug(suite.name)}.json")
+        suite = load_suite(args.suite or "paper")
+    out = Path(args.out or f"runs/results/{_slug(args.method or specs[0])}__{_slug(suite.name)}.json")
+    cli_args.output_file("--out", out, suffix=".json",
+                         companions=[sidecar(out, "traces.npz"), sidecar(out, "episodes.csv")])
+    results, traces = evaluate(specs if len(specs) > 1 else specs[0], suite, seeds=seeds,
+                               workers=workers, progress=not args.quiet, label=args.method)
     write_results(results, traces, out)
     print(markdown_table([results]))
     print(f"wrote {out}")
@@ -127,6 +144,10 @@ def cmd_leaderboard(args) -> int:
     from fti.leaderboard import read_results, render
     from fti_env.validation import ConfigError
 
+    from fti import cli_args
+
+    if args.out:
+        cli_args.output_file("--out", args.out)
     files = [Path(p) for p in args.results]
     paths = [q for p in files for q in (sorted(p.glob("*.json")) if p.is_dir() else [p])]
     if not paths:
@@ -134,7 +155,7 @@ def cmd_leaderboard(args) -> int:
     text = render([read_results(p) for p in paths])
     print(text)
     if args.out:
-        Path(args.out).write_text(LEADERBOARD_HEADER + text)
+        cli_args.write_text_atomic(Path(args.out), LEADERBOARD_HEADER + text)
         print(f"wrote {args.out}")
     return 0
 
@@ -152,25 +173,38 @@ def cmd_compare(args) -> int:
 
 
 def cmd_plot(args) -> int:
+    from fti import cli_args
     from fti.plots import plot_results
 
+    cli_args.output_folder("--out", args.out)
+    cli_args.positive_int("--max-scenarios", args.max_scenarios)
     for path in plot_results(args.results, Path(args.out), args.max_scenarios):
         print(f"wrote {path}")
     return 0
 
 
 def cmd_suite(args) -> int:
+    from fti import cli_args
     from fti.suites import build_suite, write_suite
 
+    cli_args.non_negative_int("--seed", args.seed)
+    cli_args.seeds("--seeds", args.seeds)
+    cli_args.positive_int("--n", args.n)
+    cli_args.positive_int("--version", args.version)
+    path = cli_args.output_file("--out", Path(args.out) if args.out else
+                                Path("configs") / "suites" / f"{_slug(args.name)}.yaml", suffix=".yaml")
     cfg = build_suite(args.name, args.family, args.n, args.seed, args.seeds, args.version, args.description)
-    path = write_suite(cfg, Path(args.out) if args.out else Path("configs") / "suites" / f"{args.name}.yaml")
+    path = write_suite(cfg, path)
     print(f"wrote {path} ({args.n} scenarios; {cfg['generated_by']})")
     return 0
 
 
 def cmd_tune(args) -> int:
+    from fti import cli_args
     from fti.tuning import tune
 
+    cli_args.workers("--workers", args.workers)
+    cli_args.output_folder("--out-dir", args.out_dir)
     for name in args.controller:
         rec = tune(name, n_scenarios=args.n_scenarios, n_candidates=args.n_candidates,
                    refine_rounds=args.refine_rounds, n_refine=args.n_refine, seed=args.seed, workers=args.workers,
@@ -181,8 +215,11 @@ def cmd_tune(args) -> int:
 
 
 def cmd_demo(args) -> int:
+    from fti import cli_args
     from fti.demo import run_demo
 
+    cli_args.workers("--workers", args.workers)
+    cli_args.output_folder("--out", args.out)
     run_demo(Path(args.out), workers=args.workers, video=not args.no_video)
     return 0
 
@@ -194,7 +231,9 @@ def cmd_train(args) -> int:
 
 
 def _slug(s: str) -> str:
-    return s.replace("/", "_").replace(":", "-")
+    from fti.cli_args import slug
+
+    return slug(s)
 
 
 def _short(v) -> str:
@@ -236,7 +275,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--policy", nargs="+", help="a learned policy: ppo, sac (shipped), or a policy .zip; several "
                    ".zip files = the training runs of one method (with --method)")
     s.add_argument("--method", help="the name of a method evaluated as all its training runs (--policy A B ...)")
-    s.add_argument("--suite", default="paper", help="paper, dev, test, or a suite YAML path")
+    s.add_argument("--suite", help="paper [default], dev, test, or a suite YAML path")
     s.add_argument("--scenario", nargs="+", help="scenario YAML files (instead of --suite)")
     s.add_argument("--seeds", type=int, nargs="+", help="env seeds (default: the suite's)")
     s.add_argument("--workers", type=int, default=1, help="episodes in parallel (local process pool)")
@@ -313,6 +352,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except ConfigError as exc:
+        print(f"fti {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # a file or folder the checks could not foresee (disk full, removed meanwhile)
         print(f"fti {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

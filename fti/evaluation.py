@@ -32,6 +32,7 @@ from __future__ import annotations
 import csv
 import datetime
 import io
+import hashlib
 import json
 import math
 import multiprocessing
@@ -52,7 +53,7 @@ from fti.rollout import run_episode
 from fti.score import SCORE_VERSION, aggregate, episode_score, reference_rms_n
 from fti.suites import Suite, is_deterministic, suite_hash
 from fti_env.scenario import Scenario
-from fti_env.validation import as_int, choice
+from fti_env.validation import ConfigError, as_int, choice
 
 RESULTS_FORMAT = 2
 _ENV = None
@@ -237,6 +238,7 @@ def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] |
     seeds = list(suite.seeds if seeds is None else seeds)
     plan = episode_plan(suite, seeds)
     jobs = [(spec, sc.to_config(), seed) for spec in runs for sc, seed in plan]
+    workers = max(1, min(workers, len(jobs)))  # a process per job at most (the rest would idle)
     t0 = time.perf_counter()
     name = label or runs[0]
     episodes = run_jobs(jobs, workers=workers, progress=progress, desc=f"{name} on {suite.name}", backend=backend)
@@ -274,9 +276,15 @@ CSV_COLUMNS = ("controller", "run", "scenario", "seed", "score", *METRIC_NAMES, 
 
 
 def sidecar(results_path: str | Path, kind: str) -> Path:
-    """The file beside a results JSON: ``kind`` is ``traces.npz`` or ``episodes.csv``."""
+    """The file beside a results JSON, named from its full name: ``kind`` is ``traces.npz`` or
+    ``episodes.csv`` (``o/run.1.json`` -> ``o/run.1.traces.npz``; a name without ``.json`` keeps
+    all of it, so two results files never share a companion)."""
     path = Path(results_path)
-    return path.with_suffix(f".{kind}")
+    return path.with_name(f"{path.name.removesuffix('.json')}.{kind}")
+
+
+#: the NPZ key holding the SHA-256 of the results JSON its traces belong to
+RESULTS_SHA256_KEY = "results_sha256"
 
 
 def strict_json(results: dict) -> str:
@@ -338,6 +346,7 @@ def write_results(results: dict, traces: list[dict] | None, path: str | Path) ->
     try:
         if traces is not None:
             arrays = {f"{i}/{k}": v for i, tr in enumerate(traces) for k, v in tr.items()}
+            arrays[RESULTS_SHA256_KEY] = np.array(hashlib.sha256(text).hexdigest())
             staged.append((_stage(path, lambda fh: np.savez_compressed(fh, **arrays)), sidecar(path, "traces.npz")))
         staged.append((_stage(path, lambda fh: fh.write(table)), sidecar(path, "episodes.csv")))
         staged.append((_stage(path, lambda fh: fh.write(text)), path))
@@ -350,10 +359,23 @@ def write_results(results: dict, traces: list[dict] | None, path: str | Path) ->
 
 
 def load_traces(results_path: str | Path) -> list[dict]:
-    """The per-episode traces written beside a results file."""
-    data = np.load(sidecar(results_path, "traces.npz"))
+    """The per-episode traces written beside a results file; refused unless they were written with
+    that very file (the NPZ holds the SHA-256 of its results JSON)."""
+    npz = sidecar(results_path, "traces.npz")
+    if not npz.is_file():
+        raise ConfigError(f"{npz}: no traces file beside {results_path} (run `fti eval` again to write both)")
+    try:
+        data = np.load(npz)
+        stamp = str(data[RESULTS_SHA256_KEY]) if RESULTS_SHA256_KEY in data.files else None
+    except (OSError, ValueError) as exc:
+        raise ConfigError(f"{npz}: not a traces file ({exc})") from None
+    if stamp != hashlib.sha256(Path(results_path).read_bytes()).hexdigest():
+        raise ConfigError(f"{npz}: traces of another results file, not of {results_path} (its SHA-256 differs); "
+                          f"run `fti eval` again to write both")
     out: dict[int, dict] = {}
     for key in data.files:
+        if key == RESULTS_SHA256_KEY:
+            continue
         i, name = key.split("/", 1)
         out.setdefault(int(i), {})[name] = data[key]
     return [out[i] for i in sorted(out)]

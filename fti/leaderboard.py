@@ -55,8 +55,49 @@ def read_results(path: str | Path) -> dict:
     missing = [k for k in _REQUIRED if k not in data]
     if missing:
         raise ConfigError(f"{path}: not an fti results file (missing {missing})")
+    _check_types(data, path)
     data["_path"] = str(path)
     return data
+
+
+_SCORE_KEYS = ("mean", "ci_low", "ci_high", "iqm", "failure_rate", "failure_ci_low", "failure_ci_high",
+               "n_scenarios", "n_episodes")
+
+
+def _check_types(data: dict, path: Path) -> None:
+    """The fields the leaderboard, compare and plot read, with their types (a hand-edited or truncated
+    file is a one-line error here, not a KeyError or a format error later)."""
+    def number(x) -> bool:
+        return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+    def bad(field: str, what: str):
+        raise ConfigError(f"{path}: {field}: expected {what}")
+
+    for key in ("controller", "kind", "suite", "suite_hash"):
+        if not isinstance(data[key], str):
+            bad(key, "a string")
+    if not isinstance(data["seeds"], list) or not all(isinstance(v, int) and not isinstance(v, bool)
+                                                      for v in data["seeds"]):
+        bad("seeds", "a list of integers")
+    agg = data["aggregate"]
+    score = agg.get("score") if isinstance(agg, dict) else None
+    if not isinstance(score, dict):
+        bad("aggregate.score", "a mapping")
+    for key in _SCORE_KEYS:
+        if not number(score.get(key)):
+            bad(f"aggregate.score.{key}", f"a number, got {score.get(key)!r}")
+    metrics = agg.get("metrics")
+    if not isinstance(metrics, dict) or not all(
+            isinstance(m, dict) and (m.get("value") is None or number(m.get("value"))) and isinstance(m.get("n_missing"), int)
+            for m in metrics.values()):
+        bad("aggregate.metrics", "a mapping of {value: number or null, n_missing: integer}")
+    eps = data["episodes"]
+    if not isinstance(eps, list) or not eps:
+        bad("episodes", "a non-empty list")
+    for i, e in enumerate(eps):
+        if not (isinstance(e, dict) and isinstance(e.get("scenario"), str) and number(e.get("score"))
+                and isinstance(e.get("seed"), int) and isinstance(e.get("run"), int)):
+            bad(f"episodes[{i}]", "a mapping with scenario (string), seed and run (integers) and score (number)")
 
 
 def _check_same_hash(rs: list[dict]) -> None:

@@ -14,7 +14,9 @@ import numpy as np
 
 def write_video(frames: list[np.ndarray], path: str | Path, fps: int) -> Path:
     if not frames:
-        raise ValueError("write_video: no frames to write")
+        from fti_env.validation import ConfigError
+
+        raise ConfigError(f"{path}: the episode ended before its first video frame; no video written")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with imageio.get_writer(path, fps=fps, codec="libx264", quality=7, macro_block_size=8) as writer:

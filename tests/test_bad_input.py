@@ -131,7 +131,10 @@ def _results_file(tmp_path, name, **changes):
 
     data = {"format": 2, "controller": name, "kind": "controller", "runs": [name], "suite": "paper",
             "suite_version": 1, "suite_hash": "aaaa", "score_version": "2", "metrics_version": "2", "seeds": [0],
-            "aggregate": {}, "episodes": [{"scenario": "s", "seed": 0, "run": 0, "score": 1.0}]}
+            "aggregate": {"score": {k: 1 for k in ("mean", "ci_low", "ci_high", "iqm", "failure_rate", "failure_ci_low",
+                                                   "failure_ci_high", "n_scenarios", "n_episodes")},
+                          "metrics": {}},
+            "episodes": [{"scenario": "s", "seed": 0, "run": 0, "score": 1.0}]}
     data.update(changes)
     path = tmp_path / f"{name}.json"
     path.write_text(json.dumps(data))
