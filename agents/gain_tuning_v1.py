@@ -1,8 +1,9 @@
 """``FTI/GainTuning-v1``: gain scheduling of the Lee & Buss law with what v0 lacks.
 
 The sampled-loop analysis (``docs/sampled_stability.md``) says the loop's speed is set by
-(1 + k0 k_f) k_e / b alone and the loop is stable while it stays below about 2/T, i.e.
-while ``rho = (1 + k0 k_f) k_e T / (2 b) < 1`` (T: control period). The tuned preset runs
+(1 + k0 k_f) k_e / b alone, and the rule ``rho = (1 + k0 k_f) k_e T / (2 b) < 1`` (T: control
+period) keeps the ideal sampled loop stable: a safe bound, since the exact ZOH limit on rho is
+R(bT/m) = 1 .. 2.05 (``docs/sampled_stability.md``); on the arm the inner loop can set a lower one. The tuned preset runs
 at rho = 0.054 on a 1e4 N/m wall and 0.0054 on a 1e3 N/m one: there is 20-200x of speed
 left, which v0's per-gain log axes reach only by a coordinated move of k_f and b.
 v1 therefore (a) estimates k_e online, (b) shows the policy the loop speed against its

@@ -53,7 +53,14 @@ def _residual(env_kwargs: dict):
     return schedule_from_kwargs(env_kwargs)
 
 
-SCHEDULES = {"FTI/GainTuning-v0": _gain_v0, "FTI/GainTuning-v1": _gain_v1, "FTI/Residual-v0": _residual}
+def _direct(env_kwargs: dict):
+    from agents.direct import schedule_from_kwargs
+
+    return schedule_from_kwargs(env_kwargs)
+
+
+SCHEDULES = {"FTI/GainTuning-v0": _gain_v0, "FTI/GainTuning-v1": _gain_v1, "FTI/Residual-v0": _residual,
+             "FTI/ForceTracking-v1": _direct}
 
 
 class PolicyController:

@@ -42,7 +42,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from fti_env.validation import ConfigError, as_int, check_keys
 
-ENV_IDS = ("FTI/GainTuning-v0", "FTI/GainTuning-v1", "FTI/Residual-v0")
+ENV_IDS = ("FTI/GainTuning-v0", "FTI/GainTuning-v1", "FTI/Residual-v0", "FTI/ForceTracking-v1")
 ZOO_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_kwargs", "policy_kwargs")
 FTI_KEY = "fti"
 FTI_KEYS = ("eval_freq", "n_eval_episodes", "checkpoint_freq")

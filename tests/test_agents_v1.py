@@ -156,3 +156,39 @@ def test_learning_curve_interval_is_the_t_interval(tmp_path):
     assert mean[0] == pytest.approx(12.0) and hi[0] - mean[0] == pytest.approx(4.302653 * 2 / math.sqrt(3), rel=1e-6)
     assert main([str(tmp_path / "m"), "--out", str(tmp_path / "c.png")]) == 0 and (tmp_path / "c.png").stat().st_size
     assert main([str(tmp_path), "--out", str(tmp_path / "d.png")]) == 2  # no seed*/curves.jsonl there
+
+
+def test_direct_policy_controller_on_v0_replays_its_v1_training_env():
+    """A direct policy trained on ForceTracking-v1 (normalised observation) sees the same observations and
+    produces the same force when it runs as a controller on the v0 evaluation env."""
+    from fti.rollout import run_episode
+    from fti_env.observation import normalize
+    from fti_env.scenario_catalog import load_scenario
+
+    sc = load_scenario("random/train").sample(np.random.default_rng(5))
+    env = gym.make("FTI/ForceTracking-v1", scenario=sc.to_config(), normalize_obs=True)
+    obs, _ = env.reset(seed=11)
+    actions = 0.02 + 0.01 * np.sin(np.arange(300) / 7.0)[:, None].astype(np.float32)
+    feats, forces = [obs], []
+    for a in actions[:-1]:
+        obs, _, term, trunc, info = env.step(a)
+        feats.append(obs)
+        forces.append(info["f_true_n"])
+        if term or trunc:
+            break
+
+    class Replay:
+        seen = []
+
+        def predict(self, f, deterministic=True):
+            self.seen.append(np.array(f, copy=True))
+            return actions[min(len(self.seen), len(actions)) - 1], None
+
+    replay = Replay()
+    ctrl = PolicyController(replay, None, SCHEDULES["FTI/ForceTracking-v1"]({"normalize_obs": True}), label="replay")
+    trace = run_episode(gym.make("FTI/ForceTracking-v0", scenario=sc.to_config()), ctrl, seed=11, scenario=sc)
+    n = len(forces) if term else len(forces) + 1
+    np.testing.assert_array_equal(np.array(replay.seen[:n]), np.array(feats[:n]))
+    np.testing.assert_array_equal(trace["f_true_n"][1:len(forces) + 1], forces)
+    raw0, _ = gym.make("FTI/ForceTracking-v0", scenario=sc.to_config()).reset(seed=11)
+    np.testing.assert_array_equal(feats[0], normalize(raw0))  # v1's observation is v0's, normalised
