@@ -319,14 +319,14 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--refine-rounds", type=int, default=2)
     s.add_argument("--n-refine", type=int, default=12)
     s.add_argument("--seed", type=int, default=42)
-    s.add_argument("--workers", type=int, default=2)
+    s.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
     s.add_argument("--out-dir", default="configs/tuned",
                    help="folder for the presets, under the working directory [configs/tuned]")
     s.set_defaults(func=cmd_tune)
 
     s = sub.add_parser("demo", help="the main job: paper suite with the reference laws, figures and a video")
     s.add_argument("--out", default="runs/demo")
-    s.add_argument("--workers", type=int, default=2)
+    s.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
     s.add_argument("--no-video", action="store_true")
     s.set_defaults(func=cmd_demo)
 
