@@ -108,7 +108,15 @@ class CpuPhysics:
 
 
 class BatchedInnerLoop:
-    """:class:`fti_env.arm.InnerLoop` on N arms (same gains, same arithmetic, see its docstring)."""
+    """:class:`fti_env.arm.InnerLoop` on N arms (same gains, same arithmetic, see its docstring).
+
+    The orientation error and the 6x6 solve take about 25 numpy calls each whatever N is; up to
+    ``small_n`` arms they run as MuJoCo's own C helpers arm by arm instead (5 calls per arm), which
+    is cheaper there (measured in one run, ``paper/fig6``, control steps/s: N = 32 numpy 34.6k vs
+    arm by arm 36.8k, N = 64 45.6k vs 46.4k, N = 128 56.2k vs 52.1k); both give the same bits
+    (``tests/test_vector_env.py`` runs both paths)."""
+
+    small_n = 64
 
     def __init__(self, model: mujoco.MjModel, gains: InnerLoopGains | None = None):
         self.mass = mjb.MassMatrix(model)
@@ -130,21 +138,45 @@ class BatchedInnerLoop:
         s = phys.site
         err = np.empty((jac.shape[0], 6))
         err[:, :3] = p_c - phys.site_xpos[idx, s]
-        quat = mjb.mat2quat(phys.site_xmat[idx, s])
-        err[:, 3:] = mjb.rot_vec_quat(mjb.sub_quat(Q_TOOL, quat), quat)
+        err[:, 3:] = self._rotation_error(phys.site_xmat[idx, s])
         err *= self.k_x
         err[:, :3] += v_ff
         qd_p = (q_posture - phys.qpos[idx]) * self.k_null
         rhs = err - np.matmul(jac, qd_p[:, :, None])[:, :, 0]
         a = np.matmul(jac, jac_t)
         a += self._lam2_eye
-        y = mjb.chol_solve(a, rhs)
+        y = self._solve(a, rhs)
         qd_cmd = np.matmul(jac_t, y[:, :, None])[:, :, 0]
         qd_cmd += qd_p
         qdd = (qd_cmd - phys.qvel[idx]) * self.k_v
         tau = self.mass.mul(phys.M[idx], qdd)
         tau += phys.qfrc_bias[idx]
         return tau
+
+    def _rotation_error(self, xmat: np.ndarray) -> np.ndarray:
+        """World-frame rotation from each tool's orientation (row-major (n, 9)) to the desired one."""
+        n = xmat.shape[0]
+        if n > self.small_n:
+            quat = mjb.mat2quat(xmat)
+            return mjb.rot_vec_quat(mjb.sub_quat(Q_TOOL, quat), quat)
+        out = np.empty((n, 3))
+        q, r = np.empty(4), np.empty(3)
+        for i in range(n):
+            mujoco.mju_mat2Quat(q, xmat[i])
+            mujoco.mju_subQuat(r, Q_TOOL, q)
+            mujoco.mju_rotVecQuat(out[i], r, q)
+        return out
+
+    def _solve(self, a: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """Each 6x6 system by Cholesky, as mju_cholFactor + mju_cholSolve; ``a`` is overwritten."""
+        n = a.shape[0]
+        if n > self.small_n:
+            return mjb.chol_solve(a, rhs)
+        y = np.empty_like(rhs)
+        for i in range(n):
+            mujoco.mju_cholFactor(a[i], 0.0)
+            mujoco.mju_cholSolve(y[i], a[i], rhs[i])
+        return y
 
 
 class SensorBank:
