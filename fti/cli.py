@@ -66,7 +66,7 @@ def cmd_bench(args) -> int:
     from fti import cli_args
     from fti.bench import format_report, measure
 
-    if args.json:
+    if args.json and args.json != "-":  # bare --json prints instead of writing
         cli_args.output_file("--json", args.json, suffix=".json")
     r = measure(args.scenario, n_steps=args.steps, repeats=args.repeats, num_envs=args.num_envs,
                 nthread=args.threads)
@@ -119,7 +119,8 @@ def cmd_eval(args) -> int:
     cli_args.output_file("--out", out, suffix=".json",
                          companions=[sidecar(out, "traces.npz"), sidecar(out, "episodes.csv")])
     results, traces = evaluate(specs if len(specs) > 1 else specs[0], suite, seeds=seeds,
-                               workers=workers, progress=not args.quiet, label=args.method)
+                               workers=workers, progress=not args.quiet, label=args.method,
+                               backend=args.backend)
     write_results(results, traces, out)
     print(markdown_table([results]))
     print(f"wrote {out}")
@@ -279,6 +280,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--scenario", nargs="+", help="scenario YAML files (instead of --suite)")
     s.add_argument("--seeds", type=int, nargs="+", help="env seeds (default: the suite's)")
     s.add_argument("--workers", type=int, default=1, help="episodes in parallel (local process pool)")
+    s.add_argument("--backend", default="pool", help="pool: episode by episode (--workers processes); "
+                   "batched: many episodes at once on the batched plant (same results)")
     s.add_argument("--out", help="results JSON path (default runs/results/<controller>__<suite>.json)")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_eval)
