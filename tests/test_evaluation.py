@@ -15,6 +15,7 @@ from fti.score import FLOOR_SCORE
 from fti.suites import Suite, is_deterministic, load_suite, suite_hash
 from fti_env.scenario_catalog import load_scenario
 from fti_env.validation import ConfigError
+from fti_env.wall_profile import profile_class
 
 
 def test_shipped_suites():
@@ -34,9 +35,22 @@ def test_shipped_suites():
 
 def test_test_family_is_wider_than_training_on_every_axis():
     train, held_out = load_scenario("random/train"), load_scenario("random/test")
-    for axis in ("k_e_n_per_m", "f_d_n", "x_e_offset_m", "x_d_depth_m", "noise_std_n"):
+    for axis in ("k_e_n_per_m", "stiffness_switch_ratio", "f_d_n", "x_e_offset_m", "x_d_depth_m", "noise_std_n"):
         (a, b), (c, d) = getattr(train, axis), getattr(held_out, axis)
         assert c <= a and d >= b and (c < a or d > b), axis
+    assert set(held_out.profile_ranges) == set(train.profile_ranges)
+    for kind, ranges in held_out.profile_ranges.items():
+        wider = []
+        for param, (c, d) in ranges.items():
+            if param not in train.profile_ranges[kind]:  # fixed at the kind's default in training
+                default = getattr(profile_class(kind)(), param)
+                assert c <= default <= d, (kind, param)
+                wider.append(c < d)
+                continue
+            a, b = train.profile_ranges[kind][param]
+            assert c <= a and d >= b, (kind, param)
+            wider.append(c < a or d > b)
+        assert not ranges or any(wider), kind
 
 
 def test_bad_suite_file_names_file_and_entry(tmp_path):

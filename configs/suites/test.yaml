@@ -1,7 +1,8 @@
 name: test
 version: 2
 description: '36 draws from the held-out random/test family (wider than random/train on every axis: k_e 7e2..2e5 N/m, f_d,
-  wall offset, x_d depth, noise), other env seeds: never used for tuning, training or selection'
+  wall offset, x_d depth, noise, stiffness-switch ratio, every profile range), other env seeds: never used for tuning, training
+  or selection'
 generated_by: fti suite build test --family random/test --n 36 --seed 5000 --seeds 100 101 --version 2
 seeds:
 - 100
@@ -13,7 +14,7 @@ scenarios:
     x_e_m: 0.3875370006769565
     profile:
       kind: tilt
-      slope: -0.0479810013169246
+      slope: -0.07197150197538689
     stiffness:
       kind: constant
       k_e_n_per_m: 957.2488055809383
@@ -47,9 +48,9 @@ scenarios:
     x_e_m: 0.39967503579494373
     profile:
       kind: indent
-      depth_m: 0.0058933755340942985
-      center_m: 0.2605945684808662
-      half_width_m: 0.09910538875908739
+      depth_m: 0.008326735242903234
+      center_m: 0.27271348217703945
+      half_width_m: 0.11856862201453983
     stiffness:
       kind: constant
       k_e_n_per_m: 35554.99983372794
@@ -81,7 +82,7 @@ scenarios:
     x_e_m: 0.3960207969109678
     profile:
       kind: tilt
-      slope: 0.020661633303562993
+      slope: 0.030992449955344503
     stiffness:
       kind: constant
       k_e_n_per_m: 1065.831088619704
@@ -120,7 +121,7 @@ scenarios:
       kind: piecewise
       k_e_n_per_m:
       - 5542.595661395309
-      - 8768.60036656444
+      - 10163.981182347652
       switch_times_s:
       - 1.708
     contact: spring
@@ -151,14 +152,14 @@ scenarios:
     x_e_m: 0.4034064774397675
     profile:
       kind: sinusoid
-      amplitude_m: 0.002839536911419179
-      wavelength_m: 0.14695632903216266
+      amplitude_m: 0.004243259058270686
+      wavelength_m: 0.16601418763425752
       phase_rad: 3.0643606899895537
     stiffness:
       kind: piecewise
       k_e_n_per_m:
       - 63756.420679427494
-      - 92275.30750110184
+      - 103938.10215751416
       switch_times_s:
       - 2.883
     contact: spring
@@ -192,9 +193,9 @@ scenarios:
     x_e_m: 0.38786559459191056
     profile:
       kind: indent
-      depth_m: 0.005106089506671201
-      center_m: 0.28963055239112256
-      half_width_m: 0.07891932095103071
+      depth_m: 0.007047395448340701
+      center_m: 0.3075566628693471
+      half_width_m: 0.08627091352164915
     stiffness:
       kind: constant
       k_e_n_per_m: 196497.56935206088
@@ -229,7 +230,7 @@ scenarios:
     x_e_m: 0.40820927012199854
     profile:
       kind: tilt
-      slope: 0.022138946266084716
+      slope: 0.03320841939912707
     stiffness:
       kind: constant
       k_e_n_per_m: 3022.904493421872
@@ -263,18 +264,18 @@ scenarios:
     x_e_m: 0.4073256407532572
     profile:
       kind: step
-      height_m: 0.0020023116778141465
-      position_m: 0.14114878631927422
-      ramp_slope: 0.1
+      height_m: 0.0027540454361747566
+      position_m: 0.12937854358312906
+      ramp_slope: 0.11585840328008021
     stiffness:
       kind: constant
       k_e_n_per_m: 938.8842285301768
     contact: spring
   force:
     kind: sine
-    mean_n: 64.39380246006016
-    amplitude_n: 12.878760492012033
-    frequency_hz: 0.524239332441742
+    mean_n: 45.39743741641331
+    amplitude_n: 9.079487483282662
+    frequency_hz: 0.5735850463600582
   x_d_m: 0.43488420123216454
   motion:
     length_m: 0.4
@@ -288,8 +289,8 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 1.5462944637694191
-    lowpass_hz: 200.0
+    noise_std_n: 0.0
+    lowpass_hz: null
     resolution_n: 0.0
   safety_force_n: 300.0
   contact_loss_limit_s: 1.0
@@ -299,9 +300,9 @@ scenarios:
     x_e_m: 0.39332850388118823
     profile:
       kind: indent
-      depth_m: 0.009091334672321778
-      center_m: 0.2897871504152795
-      half_width_m: 0.05507006348845604
+      depth_m: 0.013523418842522889
+      center_m: 0.3077445804983354
+      half_width_m: 0.04811210158152966
     stiffness:
       kind: constant
       k_e_n_per_m: 22098.312774476814
@@ -335,8 +336,8 @@ scenarios:
     x_e_m: 0.4040044361387547
     profile:
       kind: sinusoid
-      amplitude_m: 0.0013368365975118097
-      wavelength_m: 0.18389982337748753
+      amplitude_m: 0.0018389385560188957
+      wavelength_m: 0.22450805368102192
       phase_rad: 0.9193047017450865
     stiffness:
       kind: constant
@@ -372,9 +373,9 @@ scenarios:
     x_e_m: 0.38846143248252285
     profile:
       kind: indent
-      depth_m: 0.0038073659369126664
-      center_m: 0.16206962455488266
-      half_width_m: 0.05385607521202007
+      depth_m: 0.004936969647483083
+      center_m: 0.1544835494658592
+      half_width_m: 0.046169720339232105
     stiffness:
       kind: constant
       k_e_n_per_m: 5497.094835607651
@@ -406,22 +407,22 @@ scenarios:
 - name: test/11
   description: ''
   wall:
-    x_e_m: 0.4129411795484049
+    x_e_m: 0.4017459096693364
     profile:
       kind: step
-      height_m: 0.002731233522483637
-      position_m: 0.22788786805170594
-      ramp_slope: 0.1
+      height_m: 0.004029658664346365
+      position_m: 0.23346544166204714
+      ramp_slope: 0.09042185978394948
     stiffness:
       kind: constant
       k_e_n_per_m: 20134.03654431804
     contact: spring
   force:
     kind: sine
-    mean_n: 45.31639483796211
-    amplitude_n: 9.063278967592423
-    frequency_hz: 0.38817133230355066
-  x_d_m: 0.427909849448894
+    mean_n: 32.64106240345787
+    amplitude_n: 6.528212480691575
+    frequency_hz: 0.6349572028119677
+  x_d_m: 0.41576373680904105
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -442,130 +443,19 @@ scenarios:
 - name: test/12
   description: ''
   wall:
-    x_e_m: 0.38600442303236
+    x_e_m: 0.39361902731041176
     profile:
-      kind: step
-      height_m: 0.0028331915899660635
-      position_m: 0.1913284528742616
-      ramp_slope: 0.1
+      kind: flat
     stiffness:
       kind: constant
-      k_e_n_per_m: 4162.85553242622
-    contact: spring
-  force:
-    kind: ramp
-    from_n: 68.49727953295724
-    to_n: 92.8604749841664
-    start_s: 1.2
-    end_s: 2.8
-  x_d_m: 0.4139000099925072
-  motion:
-    length_m: 0.4
-    start_s: 0.25
-    end_s: 3.75
-    z_start_m: 0.3
-  initial:
-    kind: just_contact
-  duration_s: 4.0
-  control_hz: 500
-  physics_hz: 2000
-  sensor:
-    bias_n: 0.0
-    noise_std_n: 1.3339244712296623
-    lowpass_hz: 200.0
-    resolution_n: 0.0
-  safety_force_n: 300.0
-  contact_loss_limit_s: 1.0
-- name: test/13
-  description: ''
-  wall:
-    x_e_m: 0.38720537554721557
-    profile:
-      kind: step
-      height_m: 0.002538141433912187
-      position_m: 0.16476458180068437
-      ramp_slope: 0.1
-    stiffness:
-      kind: constant
-      k_e_n_per_m: 143210.755756389
+      k_e_n_per_m: 15206.255253877052
     contact: spring
   force:
     kind: sine
-    mean_n: 89.67204809870141
-    amplitude_n: 17.934409619740283
-    frequency_hz: 0.6105684642650406
-  x_d_m: 0.4449052745919995
-  motion:
-    length_m: 0.4
-    start_s: 0.25
-    end_s: 3.75
-    z_start_m: 0.3
-  initial:
-    kind: just_contact
-  duration_s: 4.0
-  control_hz: 500
-  physics_hz: 2000
-  sensor:
-    bias_n: 0.0
-    noise_std_n: 0.2291654825235915
-    lowpass_hz: 200.0
-    resolution_n: 0.0
-  safety_force_n: 300.0
-  contact_loss_limit_s: 1.0
-- name: test/14
-  description: ''
-  wall:
-    x_e_m: 0.40806069018649416
-    profile:
-      kind: step
-      height_m: 0.0018271983714488167
-      position_m: 0.29862882987345546
-      ramp_slope: 0.1
-    stiffness:
-      kind: constant
-      k_e_n_per_m: 25686.957578007426
-    contact: spring
-  force:
-    kind: ramp
-    from_n: 35.54931882133706
-    to_n: 52.1811188360203
-    start_s: 1.2
-    end_s: 2.8
-  x_d_m: 0.4306930459687371
-  motion:
-    length_m: 0.4
-    start_s: 0.25
-    end_s: 3.75
-    z_start_m: 0.3
-  initial:
-    kind: just_contact
-  duration_s: 4.0
-  control_hz: 500
-  physics_hz: 2000
-  sensor:
-    bias_n: 0.0
-    noise_std_n: 1.050202411800701
-    lowpass_hz: 200.0
-    resolution_n: 0.0
-  safety_force_n: 300.0
-  contact_loss_limit_s: 1.0
-- name: test/15
-  description: ''
-  wall:
-    x_e_m: 0.38642758940282634
-    profile:
-      kind: step
-      height_m: 0.0021089743549741573
-      position_m: 0.1779035542853844
-      ramp_slope: 0.1
-    stiffness:
-      kind: constant
-      k_e_n_per_m: 2385.7546686884857
-    contact: spring
-  force:
-    kind: constant
-    f_d_n: 76.86244342607569
-  x_d_m: 0.4260678388590994
+    mean_n: 49.248169827848095
+    amplitude_n: 9.84963396556962
+    frequency_hz: 0.770637648351544
+  x_d_m: 0.4324716966113069
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -583,27 +473,25 @@ scenarios:
     resolution_n: 0.0
   safety_force_n: 300.0
   contact_loss_limit_s: 1.0
-- name: test/16
+- name: test/13
   description: ''
   wall:
-    x_e_m: 0.40345568571063073
+    x_e_m: 0.3909825975095755
     profile:
       kind: sinusoid
-      amplitude_m: 0.0019187904960043676
-      wavelength_m: 0.16479631248046095
-      phase_rad: 4.734050160987725
+      amplitude_m: 0.0019610338094436693
+      wavelength_m: 0.24755194942592754
+      phase_rad: 4.8322138289605965
     stiffness:
       kind: constant
-      k_e_n_per_m: 19673.72229475939
+      k_e_n_per_m: 845.9107175214856
     contact: spring
   force:
-    kind: step
-    f_d_n:
-    - 59.93570700080308
-    - 49.045679071457904
-    switch_times_s:
-    - 1.738
-  x_d_m: 0.42607789500661736
+    kind: sine
+    mean_n: 39.28671817525664
+    amplitude_n: 7.857343635051328
+    frequency_hz: 0.9965018463861484
+  x_d_m: 0.4033990916453577
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -616,35 +504,139 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 0.600692752287923
+    noise_std_n: 0.0
+    lowpass_hz: null
+    resolution_n: 0.0
+  safety_force_n: 300.0
+  contact_loss_limit_s: 1.0
+- name: test/14
+  description: ''
+  wall:
+    x_e_m: 0.394681037438821
+    profile:
+      kind: indent
+      depth_m: 0.010115066265637703
+      center_m: 0.20363299036158672
+      half_width_m: 0.07308793485795266
+    stiffness:
+      kind: constant
+      k_e_n_per_m: 1060.8153191090396
+    contact: spring
+  force:
+    kind: ramp
+    from_n: 89.4858112025458
+    to_n: 69.26120512643409
+    start_s: 1.2
+    end_s: 2.8
+  x_d_m: 0.4250053266263343
+  motion:
+    length_m: 0.4
+    start_s: 0.25
+    end_s: 3.75
+    z_start_m: 0.3
+  initial:
+    kind: just_contact
+  duration_s: 4.0
+  control_hz: 500
+  physics_hz: 2000
+  sensor:
+    bias_n: 0.0
+    noise_std_n: 0.0
+    lowpass_hz: null
+    resolution_n: 0.0
+  safety_force_n: 300.0
+  contact_loss_limit_s: 1.0
+- name: test/15
+  description: ''
+  wall:
+    x_e_m: 0.3966855331428077
+    profile:
+      kind: flat
+    stiffness:
+      kind: constant
+      k_e_n_per_m: 54068.904659525724
+    contact: spring
+  force:
+    kind: constant
+    f_d_n: 84.47714908123613
+  x_d_m: 0.44124162895071717
+  motion:
+    length_m: 0.4
+    start_s: 0.25
+    end_s: 3.75
+    z_start_m: 0.3
+  initial:
+    kind: just_contact
+  duration_s: 4.0
+  control_hz: 500
+  physics_hz: 2000
+  sensor:
+    bias_n: 0.0
+    noise_std_n: 1.1535256372254492
     lowpass_hz: 200.0
+    resolution_n: 0.0
+  safety_force_n: 300.0
+  contact_loss_limit_s: 1.0
+- name: test/16
+  description: ''
+  wall:
+    x_e_m: 0.40297428280032127
+    profile:
+      kind: tilt
+      slope: -0.022585383267078984
+    stiffness:
+      kind: piecewise
+      k_e_n_per_m:
+      - 18747.580042339498
+      - 19495.871275054116
+      switch_times_s:
+      - 2.18
+    contact: spring
+  force:
+    kind: ramp
+    from_n: 57.56371488013103
+    to_n: 69.45844706099678
+    start_s: 1.2
+    end_s: 2.8
+  x_d_m: 0.41591524195318225
+  motion:
+    length_m: 0.4
+    start_s: 0.25
+    end_s: 3.75
+    z_start_m: 0.3
+  initial:
+    kind: just_contact
+  duration_s: 4.0
+  control_hz: 500
+  physics_hz: 2000
+  sensor:
+    bias_n: 0.0
+    noise_std_n: 0.0
+    lowpass_hz: null
     resolution_n: 0.0
   safety_force_n: 300.0
   contact_loss_limit_s: 1.0
 - name: test/17
   description: ''
   wall:
-    x_e_m: 0.41438655952995873
+    x_e_m: 0.41058418238143013
     profile:
-      kind: indent
-      depth_m: 0.008822448635048032
-      center_m: 0.10594272146953419
-      half_width_m: 0.06342735997136373
+      kind: burr
+      height_m: 0.0049987319039699815
+      center_m: 0.20517389603176311
+      half_width_m: 0.07324145710378102
     stiffness:
-      kind: piecewise
-      k_e_n_per_m:
-      - 7338.0809680773555
-      - 4629.7239774638065
-      switch_times_s:
-      - 2.78
+      kind: constant
+      k_e_n_per_m: 1338.3995128992165
     contact: spring
   force:
-    kind: ramp
-    from_n: 36.851014730137294
-    to_n: 52.41414865218319
-    start_s: 1.2
-    end_s: 2.8
-  x_d_m: 0.42684048357519877
+    kind: step
+    f_d_n:
+    - 20.547711350073612
+    - 13.720974248826622
+    switch_times_s:
+    - 2.668
+  x_d_m: 0.4014856803673836
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -657,31 +649,30 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 0.43864582243128136
-    lowpass_hz: 200.0
+    noise_std_n: 0.0
+    lowpass_hz: null
     resolution_n: 0.0
   safety_force_n: 300.0
   contact_loss_limit_s: 1.0
 - name: test/18
   description: ''
   wall:
-    x_e_m: 0.3916378799392701
+    x_e_m: 0.40084847104088345
     profile:
-      kind: sinusoid
-      amplitude_m: 0.001622312805322045
-      wavelength_m: 0.1980627994182622
-      phase_rad: 2.071456264098193
+      kind: step
+      height_m: 0.002655596858368952
+      position_m: 0.12277631441237238
+      ramp_slope: 0.1479551984331957
     stiffness:
       kind: constant
-      k_e_n_per_m: 34246.75439173561
+      k_e_n_per_m: 3196.183378704974
     contact: spring
   force:
-    kind: ramp
-    from_n: 25.62705105723978
-    to_n: 14.913606882546954
-    start_s: 1.2
-    end_s: 2.8
-  x_d_m: 0.4269064133358828
+    kind: sine
+    mean_n: 55.26072536279815
+    amplitude_n: 11.05214507255963
+    frequency_hz: 0.7503479443687209
+  x_d_m: 0.42244625610644093
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -702,18 +693,18 @@ scenarios:
 - name: test/19
   description: ''
   wall:
-    x_e_m: 0.4013098512481678
+    x_e_m: 0.39850905700104333
     profile:
       kind: tilt
-      slope: -0.008506643888290907
+      slope: -0.06270782473623444
     stiffness:
       kind: constant
-      k_e_n_per_m: 8933.237204991407
+      k_e_n_per_m: 182550.51208384632
     contact: spring
   force:
     kind: constant
-    f_d_n: 82.55011620110707
-  x_d_m: 0.4366256976665745
+    f_d_n: 55.04713045869184
+  x_d_m: 0.4300311200209088
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -726,7 +717,7 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 0.5193130708686521
+    noise_std_n: 1.1224437067635464
     lowpass_hz: 200.0
     resolution_n: 0.0
   safety_force_n: 300.0
@@ -734,24 +725,22 @@ scenarios:
 - name: test/20
   description: ''
   wall:
-    x_e_m: 0.39211956633312123
+    x_e_m: 0.39692881561495663
     profile:
-      kind: step
-      height_m: 0.001527255032964387
-      position_m: 0.28661548483852983
-      ramp_slope: 0.1
+      kind: indent
+      depth_m: 0.0025077716608877367
+      center_m: 0.13296586158340867
+      half_width_m: 0.08349293666178076
     stiffness:
       kind: constant
-      k_e_n_per_m: 8213.744974303994
+      k_e_n_per_m: 1537.3834807976625
     contact: spring
   force:
-    kind: step
-    f_d_n:
-    - 83.17895941538261
-    - 112.8680373126203
-    switch_times_s:
-    - 2.168
-  x_d_m: 0.4197592600785915
+    kind: sine
+    mean_n: 69.93854649986173
+    amplitude_n: 13.987709299972346
+    frequency_hz: 0.5483624770613004
+  x_d_m: 0.4131813758241097
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -772,23 +761,19 @@ scenarios:
 - name: test/21
   description: ''
   wall:
-    x_e_m: 0.3910965479960908
+    x_e_m: 0.38745950626286246
     profile:
       kind: flat
     stiffness:
-      kind: piecewise
-      k_e_n_per_m:
-      - 1112.8689896962048
-      - 1922.8146864588628
-      switch_times_s:
-      - 1.009
+      kind: constant
+      k_e_n_per_m: 136984.90194299875
     contact: spring
   force:
     kind: sine
-    mean_n: 46.900699908000824
-    amplitude_n: 9.380139981600164
-    frequency_hz: 0.9635877017311192
-  x_d_m: 0.43238292766551334
+    mean_n: 50.52323324342433
+    amplitude_n: 10.104646648684867
+    frequency_hz: 0.6538000813868297
+  x_d_m: 0.40542967094786997
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -801,33 +786,34 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 0.0
-    lowpass_hz: null
+    noise_std_n: 0.8508518829864757
+    lowpass_hz: 200.0
     resolution_n: 0.0
   safety_force_n: 300.0
   contact_loss_limit_s: 1.0
 - name: test/22
   description: ''
   wall:
-    x_e_m: 0.406001139499296
+    x_e_m: 0.38642924251795663
     profile:
-      kind: flat
+      kind: indent
+      depth_m: 0.013587443552332192
+      center_m: 0.1287723839687261
+      half_width_m: 0.09181268426482128
     stiffness:
       kind: piecewise
       k_e_n_per_m:
-      - 107922.01557413192
-      - 136653.3455033616
+      - 110116.02860251977
+      - 232149.08420213748
       switch_times_s:
-      - 1.095
+      - 1.851
     contact: spring
   force:
-    kind: step
-    f_d_n:
-    - 69.17445560349628
-    - 61.056661594123646
-    switch_times_s:
-    - 2.234
-  x_d_m: 0.4264557622188136
+    kind: sine
+    mean_n: 81.81817881801982
+    amplitude_n: 16.363635763603963
+    frequency_hz: 0.3385043119357082
+  x_d_m: 0.4146921263659323
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -848,24 +834,23 @@ scenarios:
 - name: test/23
   description: ''
   wall:
-    x_e_m: 0.41100234251540974
+    x_e_m: 0.39691308696205674
     profile:
       kind: sinusoid
-      amplitude_m: 0.002815366439855763
-      wavelength_m: 0.12765234784822693
-      phase_rad: 5.30838671492491
+      amplitude_m: 0.0035288498343157395
+      wavelength_m: 0.19300721682887464
+      phase_rad: 3.3245291292697257
     stiffness:
       kind: constant
-      k_e_n_per_m: 39266.285302935576
+      k_e_n_per_m: 41598.88875245177
     contact: spring
   force:
-    kind: step
-    f_d_n:
-    - 49.91286536928982
-    - 71.3782061683437
-    switch_times_s:
-    - 2.7
-  x_d_m: 0.4259989352033223
+    kind: ramp
+    from_n: 68.40910729653527
+    to_n: 92.09524616310465
+    start_s: 1.2
+    end_s: 2.8
+  x_d_m: 0.4422427992761824
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -878,26 +863,30 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 0.0
-    lowpass_hz: null
+    noise_std_n: 1.85967849429038
+    lowpass_hz: 200.0
     resolution_n: 0.0
   safety_force_n: 300.0
   contact_loss_limit_s: 1.0
 - name: test/24
   description: ''
   wall:
-    x_e_m: 0.38665078165872724
+    x_e_m: 0.4050926494032599
     profile:
-      kind: tilt
-      slope: -0.01596011543815168
+      kind: burr
+      height_m: 0.00456472185510203
+      center_m: 0.28801874012327755
+      half_width_m: 0.08159829632531566
     stiffness:
       kind: constant
-      k_e_n_per_m: 106993.60446620725
+      k_e_n_per_m: 9735.232538591586
     contact: spring
   force:
-    kind: constant
-    f_d_n: 65.23162350814974
-  x_d_m: 0.4164632104445032
+    kind: sine
+    mean_n: 81.70359209786633
+    amplitude_n: 16.340718419573268
+    frequency_hz: 0.7154969815010317
+  x_d_m: 0.4459924073848575
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -910,8 +899,8 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 0.0
-    lowpass_hz: null
+    noise_std_n: 0.746757806675118
+    lowpass_hz: 200.0
     resolution_n: 0.0
   safety_force_n: 300.0
   contact_loss_limit_s: 1.0
@@ -920,18 +909,19 @@ scenarios:
   wall:
     x_e_m: 0.41272178556743605
     profile:
-      kind: flat
+      kind: indent
+      depth_m: 0.0032342527251031494
+      center_m: 0.21012185966678404
+      half_width_m: 0.08199233911336584
     stiffness:
-      kind: piecewise
-      k_e_n_per_m:
-      - 70098.36487049035
-      - 74318.92442467045
-      switch_times_s:
-      - 2.05
+      kind: constant
+      k_e_n_per_m: 955.5167127102621
     contact: spring
   force:
-    kind: constant
-    f_d_n: 66.69951586805067
+    kind: sine
+    mean_n: 23.12856257718707
+    amplitude_n: 4.625712515437414
+    frequency_hz: 0.7514615025925404
   x_d_m: 0.4321618594894007
   motion:
     length_m: 0.4
@@ -956,9 +946,9 @@ scenarios:
     x_e_m: 0.4116332647291105
     profile:
       kind: indent
-      depth_m: 0.008275031689148069
-      center_m: 0.10870494493723284
-      half_width_m: 0.08439622647665487
+      depth_m: 0.01219692649486561
+      center_m: 0.09044593392467941
+      half_width_m: 0.0950339623626478
     stiffness:
       kind: constant
       k_e_n_per_m: 40973.92705597794
@@ -990,9 +980,9 @@ scenarios:
     x_e_m: 0.4049757044405462
     profile:
       kind: burr
-      height_m: 0.0020992377907859657
-      center_m: 0.18259578366436774
-      half_width_m: 0.07747231898964323
+      height_m: 0.002786261410027194
+      center_m: 0.17911494039724127
+      half_width_m: 0.08395571038342914
     stiffness:
       kind: constant
       k_e_n_per_m: 2303.90290551635
@@ -1026,9 +1016,9 @@ scenarios:
     x_e_m: 0.3930031741056281
     profile:
       kind: indent
-      depth_m: 0.004553462177853995
-      center_m: 0.1048585053656294
-      half_width_m: 0.07144138041521922
+      depth_m: 0.006149376039012741
+      center_m: 0.08583020643875527
+      half_width_m: 0.07430620866435074
     stiffness:
       kind: constant
       k_e_n_per_m: 1643.8127698181443
@@ -1060,9 +1050,9 @@ scenarios:
     x_e_m: 0.405873605187226
     profile:
       kind: burr
-      height_m: 0.004335688450286011
-      center_m: 0.12770252583836778
-      half_width_m: 0.09465812994380517
+      height_m: 0.006420493731714767
+      center_m: 0.11324303100604134
+      half_width_m: 0.11145300791008825
     stiffness:
       kind: constant
       k_e_n_per_m: 32683.361317134477
@@ -1096,12 +1086,12 @@ scenarios:
     x_e_m: 0.39697687530115494
     profile:
       kind: tilt
-      slope: 0.03564619667941993
+      slope: 0.05346929501912988
     stiffness:
       kind: piecewise
       k_e_n_per_m:
       - 183934.3590642483
-      - 310121.38084246765
+      - 366916.43425805285
       switch_times_s:
       - 1.773
     contact: spring
@@ -1132,20 +1122,20 @@ scenarios:
     x_e_m: 0.39151662204286186
     profile:
       kind: step
-      height_m: 0.0026875329672188834
-      position_m: 0.28086960119238374
-      ramp_slope: 0.1
+      height_m: 0.003953182692633046
+      position_m: 0.2970435214308605
+      ramp_slope: 0.06653603843024984
     stiffness:
       kind: piecewise
       k_e_n_per_m:
       - 937.2625674523201
-      - 1719.7964553114514
+      - 2090.9438687596453
       switch_times_s:
       - 2.604
     contact: spring
   force:
     kind: constant
-    f_d_n: 27.402028822687384
+    f_d_n: 47.19272306989985
   x_d_m: 0.40181406633930256
   motion:
     length_m: 0.4
@@ -1159,8 +1149,8 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 1.1613129475056323
-    lowpass_hz: 200.0
+    noise_std_n: 0.0
+    lowpass_hz: null
     resolution_n: 0.0
   safety_force_n: 300.0
   contact_loss_limit_s: 1.0
@@ -1201,23 +1191,23 @@ scenarios:
 - name: test/33
   description: ''
   wall:
-    x_e_m: 0.3859480791257194
+    x_e_m: 0.39882823294109215
     profile:
       kind: step
-      height_m: 0.0011853175844597642
-      position_m: 0.2897433559600414
-      ramp_slope: 0.1
+      height_m: 0.0013243057728045873
+      position_m: 0.30769202715204974
+      ramp_slope: 0.13591340153945342
     stiffness:
       kind: constant
       k_e_n_per_m: 37588.37105636975
     contact: spring
   force:
     kind: ramp
-    from_n: 79.43505115459008
-    to_n: 91.76373549591678
+    from_n: 64.14034405668122
+    to_n: 74.00811189073715
     start_s: 1.2
     end_s: 2.8
-  x_d_m: 0.4376203675227504
+  x_d_m: 0.4079975331524543
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -1230,31 +1220,32 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 0.0
-    lowpass_hz: null
+    noise_std_n: 1.529573965864515
+    lowpass_hz: 200.0
     resolution_n: 0.0
   safety_force_n: 300.0
   contact_loss_limit_s: 1.0
 - name: test/34
   description: ''
   wall:
-    x_e_m: 0.3941977962452407
+    x_e_m: 0.4050585002205995
     profile:
-      kind: flat
+      kind: indent
+      depth_m: 0.004356442745721524
+      center_m: 0.22690977631140608
+      half_width_m: 0.06452745665397518
     stiffness:
       kind: piecewise
       k_e_n_per_m:
-      - 9487.199045360208
-      - 5640.468582608246
+      - 1418.679271600903
+      - 3285.9552541928165
       switch_times_s:
-      - 1.228
+      - 1.311
     contact: spring
   force:
-    kind: sine
-    mean_n: 26.661753510564267
-    amplitude_n: 5.332350702112854
-    frequency_hz: 0.30537216481705054
-  x_d_m: 0.4349158544602281
+    kind: constant
+    f_d_n: 67.37378169034214
+  x_d_m: 0.4277729845014043
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -1267,7 +1258,7 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 1.2630357291319647
+    noise_std_n: 0.9015744946865374
     lowpass_hz: 200.0
     resolution_n: 0.0
   safety_force_n: 300.0
@@ -1275,23 +1266,24 @@ scenarios:
 - name: test/35
   description: ''
   wall:
-    x_e_m: 0.40476412092535613
+    x_e_m: 0.4015257791984897
     profile:
-      kind: burr
-      height_m: 0.00322183876011234
-      center_m: 0.17363384127569476
-      half_width_m: 0.06824305553608895
+      kind: indent
+      depth_m: 0.004108014165267326
+      center_m: 0.2054918382681022
+      half_width_m: 0.09270432246761626
     stiffness:
       kind: constant
-      k_e_n_per_m: 4495.164352359745
+      k_e_n_per_m: 5614.312198447786
     contact: spring
   force:
-    kind: ramp
-    from_n: 50.85603390067929
-    to_n: 33.6745738620279
-    start_s: 1.2
-    end_s: 2.8
-  x_d_m: 0.44239733339800624
+    kind: step
+    f_d_n:
+    - 78.59600009700935
+    - 50.27304838928614
+    switch_times_s:
+    - 1.758
+  x_d_m: 0.43916345641376675
   motion:
     length_m: 0.4
     start_s: 0.25
@@ -1304,8 +1296,8 @@ scenarios:
   physics_hz: 2000
   sensor:
     bias_n: 0.0
-    noise_std_n: 0.0
-    lowpass_hz: null
+    noise_std_n: 1.8719210758679439
+    lowpass_hz: 200.0
     resolution_n: 0.0
   safety_force_n: 300.0
   contact_loss_limit_s: 1.0
