@@ -185,19 +185,35 @@ def test_non_utf8_scenario_is_one_line(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("changes, match", [
-    ({"aggregate": {}}, r"aggregate"),
-    ({"aggregate": {"score": {"mean": "high"}}}, r"aggregate"),
+    ({"aggregate": {"metrics": {}}}, r"aggregate\.score: expected a mapping"),
+    ({"aggregate": {"score": {"mean": 1.0}, "metrics": {}}}, r"aggregate\.score\.ci_low: expected a number, got None"),
+    ("iqm", r"aggregate\.score\.iqm: expected a number, got 'high'"),
+    ({"episodes": [{"scenario": "short", "seed": 0, "run": 0, "score": "1"}]}, r"episodes\[0\]: expected a mapping"),
+    ({"seeds": ["0"]}, r"seeds: expected a list of integers"),
 ])
 def test_malformed_results_are_one_line(tmp_path, short_scenario, changes, match, capsys):
+    """Issue 11.10: a results file missing aggregate.score or with a string IQM was a traceback."""
     out = tmp_path / "r.json"
     assert main(["eval", "pure_impedance:paper", "--scenario", short_scenario, "--quiet", "--out", str(out)]) == 0
     data = json.loads(out.read_text())
-    data.update(changes)
+    if changes == "iqm":
+        data["aggregate"]["score"]["iqm"] = "high"
+    else:
+        data.update(changes)
     out.write_text(json.dumps(data))
     capsys.readouterr()
-    assert main(["leaderboard", str(out)]) == 2
-    err = capsys.readouterr().err.strip()
-    assert "\n" not in err and "Traceback" not in err
+    for argv in (["leaderboard", str(out)], ["compare", str(out), str(out)], ["plot", str(out), "--out",
+                                                                              str(tmp_path / "p")]):
+        _fails(argv, rf"{re.escape(str(out))}: {match}", capsys)
+
+
+def test_video_of_an_episode_without_frames_is_a_config_error(tmp_path):
+    """Issue 11.10: fti run --video on an episode that ends before its first frame."""
+    from fti.video import write_video
+
+    with pytest.raises(ConfigError, match=r"the episode ended before its first video frame"):
+        write_video([], tmp_path / "v.mp4", fps=25)
+    assert not (tmp_path / "v.mp4").exists()
 
 
 def test_compare_without_episodes_is_one_line(tmp_path, short_scenario, capsys):
