@@ -39,8 +39,8 @@ error names the field, its value and the bound. The rules:
    mode through a zero-order hold: lagging it by ``omega T / 2``, it damps the mode in
    proportion to ``cos(omega T / 2)`` and stops damping at ``omega T = pi``. On the
    arm (``tests/test_scenario_validation.py``, fig6 at 20 kHz physics, where the
-   integrator is exact enough) a press holds to 1e-3 N at ``omega T = 2`` and swings
-   by newtons, losing contact, from ``omega T`` about 2.8; the rule keeps
+   integrator is exact enough) a 50 N press holds to 1e-6 N at ``omega T = 2``, to
+   5e-3 N at 2.5, and swings by 0.5 N at 2.8 and by 3 N at 3 (std over 0.1 s); the rule keeps
    ``omega T <= 2`` (:data:`OMEGA_T_MAX`, ``cos(1) = 0.54`` of the damping left):
    ``k_e <= m_eff (2 control_hz)^2``, 4.4e6 N/m at the default 500 Hz whatever the
    physics rate. At the defaults (2 kHz, 500 Hz, T = 4 h) both halves give the same
