@@ -44,7 +44,9 @@ error names the field, its value and the bound. The rules:
    ``omega T <= 2`` (:data:`OMEGA_T_MAX`, ``cos(1) = 0.54`` of the damping left):
    ``k_e <= m_eff (2 control_hz)^2``, 4.4e6 N/m at the default 500 Hz whatever the
    physics rate. At the defaults (2 kHz, 500 Hz, T = 4 h) both halves give the same
-   bound. Issue 11 measured k_e = 1e7 N/m at 2 kHz with a force swing ten times that
+   bound. Both are derived for the spring wall and applied to the ``mujoco`` wall too,
+   where they are conservative: its contact is solved implicitly and critically damped
+   (a 50 N press on fig6 at the 2 kHz bound holds to 1e-13 N). Issue 11 measured k_e = 1e7 N/m at 2 kHz with a force swing ten times that
    at 20 kHz (both rejected here); its 1e8 N/m at 20 kHz did not trip the safety limit
    but a plain press there swings by about 10 N.
 2. **f_d below the safety limit and within the arm's strength**: ``max_t f_d(t) <
