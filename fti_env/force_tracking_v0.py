@@ -188,7 +188,8 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         """The wall state, the true and the measured force at the current state and time. The wall is
         first refreshed there, so the force reported is the one the physics applies from this sample on."""
         ws = self._ws = self.wall.state(self.data, self._t)
-        self.wall.update(self.data, self._t, ws.s_m)
+        if not (self._wall_static and self._k):  # a static wall keeps what reset set
+            self.wall.update(self.data, self._t, ws.s_m)
         f_true = self.wall.force_n(self.data, ws)
         return Sample(f_true, self._sensor.measure(f_true, self.np_random), f_d)
 
@@ -222,6 +223,8 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._no_contact_s = 0.0
         self._episode_end = None
         self._t_tol = 0.5 / sc.physics_hz
+        # the wall's per-substep refresh (_physics) changes nothing on a flat wall of constant k_e
+        self._wall_static = sc.wall.profile.kind == "flat" and not sc.wall.stiffness.switch_times_s
         mujoco.mj_forward(m, d)
         mujoco.mj_step1(m, d)
         smp = self._sample = self._measure(sc.force(0.0))
@@ -288,6 +291,12 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         velocities are current after."""
         sc = self.scenario
         m, d, n = self.model, self.data, sc.substeps
+        if self._wall_static:  # a flat wall of constant k_e: every refresh would write the same values
+            mujoco.mj_step2(m, d)
+            if n > 1:
+                mujoco.mj_step(m, d, n - 1)
+            mujoco.mj_step1(m, d)
+            return
         t0, h = self._t, 1.0 / sc.physics_hz
         for i in range(n):
             if i:
