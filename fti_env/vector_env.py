@@ -108,6 +108,8 @@ class ForceTrackingVectorEnv(VectorEnv):
         self.x_d, self.z0, self.x_e0, self.duration = f(), f(), f(), f()
         self.safety_n, self.loss_limit_s = f(), f()
         self.flat = np.ones(n, bool)
+        self._surface_fn: list = [None] * n  # each sub-env's x_e(s) and x_e'(s) (its scenario's objects)
+        self._slope_fn: list = [None] * n
         self.x_dc, self.last_action, self.e_f, self.de_f = f(), f(), f(), f()
         self.had_contact = np.zeros(n, bool)
         self.no_contact_s = f()
@@ -186,6 +188,7 @@ class ForceTrackingVectorEnv(VectorEnv):
         self.duration[i], self.safety_n[i], self.loss_limit_s[i] = sc.duration_s, sc.safety_force_n, \
             sc.contact_loss_limit_s
         self.flat[i] = sc.wall.profile.kind == "flat"
+        self._surface_fn[i], self._slope_fn[i] = sc.wall.surface_m, sc.wall.profile.slope
         self.sensor.configure(i, ForceSensor(sc.sensor, T))
         self.k[i] = 0
         self.x_dc[i] = self.last_action[i] = self.de_f[i] = self.no_contact_s[i] = 0.0
@@ -194,15 +197,17 @@ class ForceTrackingVectorEnv(VectorEnv):
 
     # ------------------------------------------------------------------ the wall and the force
     def _surface(self, ids: np.ndarray, s: np.ndarray, slopes: bool) -> tuple[np.ndarray, np.ndarray | None]:
-        """x_e(s) (and x_e'(s)) under each tool: flat walls in numpy, shaped ones by their profile."""
+        """x_e(s) (and x_e'(s)) under each tool: flat walls in numpy, shaped ones by their own profile
+        object (one call each; their kinds and parameters differ per sub-env)."""
         x_e = self.x_e0[ids] + 0.0
         slope = np.zeros(len(ids)) if slopes else None
-        for j in np.flatnonzero(~self.flat[ids]):
-            w = self.scenarios[ids[j]].wall
-            sj = float(s[j])
-            x_e[j] = w.surface_m(sj)
+        shaped = np.flatnonzero(~self.flat[ids])
+        if len(shaped):
+            envs = ids[shaped].tolist()
+            at = s[shaped].tolist()
+            x_e[shaped] = [self._surface_fn[i](x) for i, x in zip(envs, at)]
             if slopes:
-                slope[j] = w.profile.slope(sj)
+                slope[shaped] = [self._slope_fn[i](x) for i, x in zip(envs, at)]
         return x_e, slope
 
     def _update_wall(self, ids: np.ndarray, sub: np.ndarray, s: np.ndarray | None = None) -> None:
