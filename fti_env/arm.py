@@ -151,19 +151,21 @@ class InnerLoop:
         (after ``mj_step1`` or ``mj_forward``). Written with preallocated arrays
         and MuJoCo's C helpers: it runs once per control step.
         """
+        # MuJoCo's elementwise helpers where numpy would add a ufunc call's overhead (the same IEEE
+        # operations, so the same bits); np.dot for the products (BLAS)
         m = self.m
         jac, err = self._jac, self._err
         mujoco.mj_jacSite(m, d, jac[:3], jac[3:], self.site)
-        np.subtract(p_c, d.site_xpos[self.site], out=err[:3])
+        mujoco.mju_sub3(err[:3], p_c, d.site_xpos[self.site])
         mujoco.mju_mat2Quat(self._quat, d.site_xmat[self.site])
         mujoco.mju_subQuat(self._rot_err, Q_TOOL, self._quat)  # body-frame rotation to the desired pose
         mujoco.mju_rotVecQuat(err[3:], self._rot_err, self._quat)  # to world frame
-        err *= self.k_x
-        err[:3] += v_ff
+        mujoco.mju_scl(err, err, self.k_x)
+        mujoco.mju_addTo3(err[:3], v_ff)
         qd_p = self._qd_p
-        np.subtract(self.q_posture, d.qpos, out=qd_p)
-        qd_p *= self.k_null
-        np.subtract(err, np.dot(jac, qd_p), out=self._rhs)
+        mujoco.mju_sub(qd_p, self.q_posture, d.qpos)
+        mujoco.mju_scl(qd_p, qd_p, self.k_null)
+        mujoco.mju_sub(self._rhs, err, np.dot(jac, qd_p))
         a = self._a
         jac_t = jac.T  # a view made here: a stored view would not survive copy.deepcopy
         np.dot(jac, jac_t, out=a)
@@ -171,11 +173,11 @@ class InnerLoop:
         mujoco.mju_cholFactor(a, 0.0)
         mujoco.mju_cholSolve(self._y, a, self._rhs)
         np.dot(jac_t, self._y, out=self._qd_cmd)
-        self._qd_cmd += qd_p
-        np.subtract(self._qd_cmd, d.qvel, out=self._qdd)
-        self._qdd *= self.k_v
+        mujoco.mju_addTo(self._qd_cmd, qd_p)
+        mujoco.mju_sub(self._qdd, self._qd_cmd, d.qvel)
+        mujoco.mju_scl(self._qdd, self._qdd, self.k_v)
         mujoco.mj_mulM(m, d, self._tau, self._qdd)
-        self._tau += d.qfrc_bias
+        mujoco.mju_addTo(self._tau, d.qfrc_bias)
         return self._tau  # MuJoCo clamps it to the motors' ctrlrange
 
 

@@ -82,6 +82,7 @@ running env continues identically.
 from __future__ import annotations
 
 import copy
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -102,6 +103,13 @@ from fti_env.validation import ConfigError, as_int, non_negative, positive
 from fti_env.wall import PhysicalWall, WallState
 
 MAX_JOINT_SPEED_RAD_S = 50.0
+
+
+@functools.lru_cache(maxsize=16)
+def _motion_table(motion, period_s: float, n_steps: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """s(t_k) and ds/dt(t_k) at t_k = k period_s, k = 0..n_steps: the motion is the same every episode."""
+    sv = [motion(k * period_s)[:2] for k in range(n_steps + 1)]
+    return tuple(s for s, _ in sv), tuple(v for _, v in sv)
 
 
 @dataclass(slots=True)
@@ -223,6 +231,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._no_contact_s = 0.0
         self._episode_end = None
         self._t_tol = 0.5 / sc.physics_hz
+        self._motion_s, self._motion_v = _motion_table(sc.motion, sc.control_period_s, sc.n_control_steps)
         # the wall's per-substep refresh (_physics) changes nothing on a flat wall of constant k_e
         self._wall_static = sc.wall.profile.kind == "flat" and not sc.wall.stiffness.switch_times_s
         mujoco.mj_forward(m, d)
@@ -275,7 +284,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         a = min(1.0, max(-1.0, a_raw))
         sc = self.scenario
         d = self.data
-        s_d, v_s, _ = sc.motion(self._t)
+        s_d, v_s = self._motion_s[self._k], self._motion_v[self._k]  # sc.motion(t_k), tabulated
         self._x_dc = a * self.x_dc_scale_m
         self._p_c[0] = sc.x_d_m - self._x_dc
         self._p_c[2] = sc.motion.z_start_m + s_d
