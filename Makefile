@@ -31,11 +31,12 @@ check-wheel: $(STAMP) ## build the wheel, install it in a fresh venv, run the ma
 	python3 -m venv $(WHEEL_DIR)/venv
 	$(WHEEL_DIR)/venv/bin/pip install -q torch==2.13.0
 	$(WHEEL_DIR)/venv/bin/pip install -q $(WHEEL_DIR)/dist/*.whl
+	sleep 1 && touch $(WHEEL_DIR)/installed.stamp
 	cd $(WHEEL_DIR)/outside && $(WHEEL_DIR)/venv/bin/python -c "import gymnasium as gym, fti; gym.make('FTI/ForceTracking-v0'); gym.make('FTI/GainTuning-v0'); print('wheel: envs ok')"
 	cd $(WHEEL_DIR)/outside && $(WHEEL_DIR)/venv/bin/fti demo --out $(WHEEL_DIR)/outside/demo
 	cd $(WHEEL_DIR)/outside && $(WHEEL_DIR)/venv/bin/fti eval --policy ppo --suite paper --quiet --out $(WHEEL_DIR)/outside/results/ppo.json
-	test -z "$$(find $(WHEEL_DIR)/venv/lib -newer $(WHEEL_DIR)/dist -path '*site-packages/fti*' -name '*.json' -o -newer $(WHEEL_DIR)/dist -path '*site-packages/fti*' -name '*.yaml' | grep -v dist-info)" \
-	  || (echo "check-wheel: a command wrote into the installed package" && exit 1)
+	cd $(WHEEL_DIR)/venv/lib/python3*/site-packages && find fti fti_env agents baselines -type f -newer $(WHEEL_DIR)/installed.stamp -not -name '*.pyc' > $(WHEEL_DIR)/written.txt
+	test ! -s $(WHEEL_DIR)/written.txt || (echo "check-wheel: a command wrote into the installed package:" && cat $(WHEEL_DIR)/written.txt && exit 1)
 	@echo "check-wheel: ok"
 
 bench: $(STAMP)

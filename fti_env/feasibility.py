@@ -93,16 +93,12 @@ from __future__ import annotations
 
 import functools
 import math
-from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
 
 from fti_env.arm import InnerLoop, load_model, solve_start_pose
 from fti_env.validation import ConfigError
-
-if TYPE_CHECKING:  # a type only: scenario.py imports this module
-    from fti_env.scenario import Scenario
 
 OMEGA_H_MAX = 0.5
 OMEGA_T_MAX = 2.0

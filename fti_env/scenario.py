@@ -121,11 +121,11 @@ class Scenario:
             gap = as_float("initial.gap_m", init["gap_m"], low=0.0, high=0.05, low_inclusive=False)
         else:
             check_keys("initial", init, ["kind"])
-        control_hz = as_int("control_hz", cfg.get("control_hz", 500), low=1)
-        physics_hz = as_int("physics_hz", cfg.get("physics_hz", 2000), low=2000, high=MAX_PHYSICS_HZ)
+        control_hz = as_int("control_hz", cfg.get("control_hz", cls.control_hz), low=1)
+        physics_hz = as_int("physics_hz", cfg.get("physics_hz", cls.physics_hz), low=2000, high=MAX_PHYSICS_HZ)
         if physics_hz % control_hz:
             raise ConfigError(f"physics_hz: must be a multiple of control_hz ({control_hz}), got {physics_hz}")
-        duration = as_float("duration_s", cfg.get("duration_s", 10.0), low=0.0, low_inclusive=False,
+        duration = as_float("duration_s", cfg.get("duration_s", cls.duration_s), low=0.0, low_inclusive=False,
                             high=MAX_DURATION_S)
         if abs(duration * control_hz - round(duration * control_hz)) > 1e-9:
             raise ConfigError(f"duration_s: must be a whole number of control periods (1/{control_hz} s), got {duration}")
