@@ -128,8 +128,8 @@ def format_report(r: dict) -> str:
 
 
 def measure_ppo(scenario: str = "random/train", n_envs=(1, 8, 64), rollout: int = 2048, updates: int = 3,
-                repeats: int = 3, dummy_n_envs=(8, 64)) -> dict:
-    """PPO decisions (env steps) per second on ``FTI/ForceTracking-v0``, timing ``learn`` over ``updates``
+                repeats: int = 3, dummy_n_envs=(8, 64), env_id: str = "FTI/ForceTracking-v0") -> dict:
+    """PPO decisions (env steps) per second on ``env_id`` (a direct x_dc policy by default), timing ``learn`` over ``updates``
     rollouts of ``rollout`` decisions each (the same hyperparameters at every n_envs; n_steps =
     rollout / n_envs), interleaved ``repeats`` times: n_envs = 1 on SB3's DummyVecEnv over the single env,
     n_envs > 1 on the vector env through :mod:`agents.sb3_vec_env`, and each of ``dummy_n_envs`` on
@@ -153,8 +153,8 @@ def measure_ppo(scenario: str = "random/train", n_envs=(1, 8, 64), rollout: int 
     configs = [(str(n), n, n == 1) for n in n_envs] + [(f"dummy{n}", n, True) for n in dummy_n_envs]
     models = {}
     for label, n, dummy in configs:
-        venv = (make_vec_env("FTI/ForceTracking-v0", n_envs=n, seed=0, env_kwargs=kwargs, vec_env_cls=DummyVecEnv)
-                if dummy else make_sb3_vec_env("FTI/ForceTracking-v0", n_envs=n, seed=0, env_kwargs=kwargs))
+        venv = (make_vec_env(env_id, n_envs=n, seed=0, env_kwargs=kwargs, vec_env_cls=DummyVecEnv)
+                if dummy else make_sb3_vec_env(env_id, n_envs=n, seed=0, env_kwargs=kwargs))
         models[label] = (n, PPO("MlpPolicy", venv, n_steps=rollout // n, batch_size=256, n_epochs=10, seed=0,
                                 device="cpu", policy_kwargs={"net_arch": [64, 64]}, verbose=0))
         models[label][1].learn(rollout // n * n)  # warm up
@@ -167,7 +167,7 @@ def measure_ppo(scenario: str = "random/train", n_envs=(1, 8, 64), rollout: int 
             rates[label].append(steps / (time.perf_counter() - t0))
     med = {k: statistics.median(v) for k, v in rates.items()}
     base = med[str(n_envs[0])]
-    return {"scenario": scenario, "rollout": rollout, "updates": updates, "repeats": repeats,
+    return {"env_id": env_id, "scenario": scenario, "rollout": rollout, "updates": updates, "repeats": repeats,
             "ppo_decisions_per_s": med, "ratio_to_first": {k: v / base for k, v in med.items()}, "runs": rates}
 
 
@@ -279,11 +279,15 @@ def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) 
             "mj_step_slowdown_with_python_thread": statistics.median(spin_ratio), "runs": rates}
 
 
-if __name__ == "__main__":  # python -m fti.bench [ppo|backends]: the measurements beside `fti bench`
+if __name__ == "__main__":  # python -m fti.bench [ppo [ENV_ID]|backends]: the measurements beside `fti bench`
     import json
     import sys
 
     what = sys.argv[1] if len(sys.argv) > 1 else "ppo"
     if what not in ("ppo", "backends"):
-        raise SystemExit(f"usage: python -m fti.bench [ppo|backends], got {what!r}")
-    print(json.dumps(measure_ppo() if what == "ppo" else measure_backends()))
+        raise SystemExit(f"usage: python -m fti.bench [ppo [ENV_ID]|backends], got {what!r}")
+    if what == "ppo":
+        env_id = sys.argv[2] if len(sys.argv) > 2 else "FTI/ForceTracking-v0"
+        print(json.dumps(measure_ppo(env_id=env_id)))
+    else:
+        print(json.dumps(measure_backends()))

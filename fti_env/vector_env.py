@@ -304,7 +304,7 @@ class ForceTrackingVectorEnv(VectorEnv):
         self.de_f[ids] = 0.0
         self._write_obs(ids)
 
-    def step(self, actions):
+    def _check_actions(self, actions) -> np.ndarray:
         if not self._started:
             raise RuntimeError("step() called before reset()")
         n = self.num_envs
@@ -315,6 +315,31 @@ class ForceTrackingVectorEnv(VectorEnv):
         if not np.all(np.isfinite(a_raw)):
             raise ValueError(f"actions: must be finite, got {a_raw[~np.isfinite(a_raw)].tolist()} "
                              f"for sub-envs {np.flatnonzero(~np.isfinite(a_raw)).tolist()}")
+        return a_raw
+
+    def step_some(self, actions, mask: np.ndarray):
+        """Step only the sub-envs where ``mask`` (bool, (N,)) is True, without autoreset: the others keep
+        their state, and the caller resets ended ones with ``reset(options={"reset_mask": ...})``. For an
+        env that runs several control steps per decision (:mod:`agents.decision_vector_env`). Returns
+        step's tuple; rewards and flags are 0 / False and info unset for the sub-envs not stepped."""
+        a_raw = self._check_actions(actions)
+        mask = np.asarray(mask)
+        if mask.shape != (self.num_envs,) or mask.dtype != np.bool_:
+            raise ValueError(f"mask: expected a bool array of shape ({self.num_envs},), got {mask!r}")
+        n = self.num_envs
+        out = (np.zeros(n), np.zeros(n, bool), np.zeros(n, bool), np.zeros(n), np.zeros(n), np.zeros(n),
+               np.zeros(n, bool), np.full(n, None, dtype=object))
+        rewards, terminated, truncated, r_force, r_smooth, r_term, clipped, reasons = out
+        ids = np.flatnonzero(mask)
+        if len(ids):
+            self._step_ids(ids, a_raw[ids], *out)
+        self._autoreset[ids] = (terminated | truncated)[ids]
+        return (self._observations(), rewards, terminated, truncated,
+                self._infos(ids, r_force, r_smooth, r_term, clipped, reasons))
+
+    def step(self, actions):
+        a_raw = self._check_actions(actions)
+        n = self.num_envs
         rewards = np.zeros(n)
         terminated = np.zeros(n, bool)
         truncated = np.zeros(n, bool)
