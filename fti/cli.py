@@ -338,7 +338,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--config", help="RL-Zoo-style YAML (default configs/agents/<algo>.yml)")
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--n-timesteps", type=int, help="override the config's n_timesteps")
-    s.add_argument("--run-dir", help="default runs/<algo>/<id>")
+    s.add_argument("--run-dir", help="default runs/<algo>/seed<seed>")
     s.add_argument("--resume", action="store_true", help="continue from the run's last checkpoint")
     s.add_argument("--no-progress", action="store_true")
     s.add_argument("--track", action="store_true", help="mirror the run to Weights & Biases (needs wandb)")

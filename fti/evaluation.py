@@ -176,8 +176,12 @@ def software_versions() -> dict:
 
 
 def git_commit() -> str | None:
+    """The checkout's HEAD (``-dirty`` with uncommitted changes to tracked files) when fti runs from a git
+    checkout; ``None`` for an installed package (a wheel in a venv inside some checkout must not record it)."""
+    root = Path(__file__).resolve().parents[1]
+    if not (root / ".git").exists():
+        return None
     try:
-        root = Path(__file__).resolve().parents[1]
         sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, timeout=5)
         dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
                                capture_output=True, text=True, timeout=5)

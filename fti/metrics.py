@@ -125,15 +125,17 @@ def f_d_steps(scenario) -> list[float]:
 
 
 def disturbances(scenario) -> list[float]:
-    """Times (s) of the scenario's other events: k_e switches and the planned crossing of a wall step."""
+    """Times (s) of the scenario's other events: k_e switches and the planned crossings of the wall's steps
+    (the profile's ``disturbance_positions_m``, reached by the planned motion s_d(t) on the control grid)."""
     events = list(scenario.wall.stiffness.switch_times_s)
-    if scenario.wall.profile.kind == "step":
-        position = scenario.wall.profile.params["position_m"]
+    positions = scenario.wall.profile.disturbance_positions_m()
+    if positions:
         t = np.arange(scenario.n_control_steps + 1) / scenario.control_hz
         s_d = np.array([scenario.motion(float(tk))[0] for tk in t])
-        crossed = np.flatnonzero(s_d >= position)
-        if crossed.size:
-            events.append(float(t[crossed[0]]))
+        for position in positions:
+            crossed = np.flatnonzero(s_d >= position)
+            if crossed.size:
+                events.append(float(t[crossed[0]]))
     return sorted(events)
 
 

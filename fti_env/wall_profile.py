@@ -184,6 +184,11 @@ class WallProfile:
         """Distances s (m) where delta(s) or its slope is not smooth, in increasing order."""
         return ()
 
+    def disturbance_positions_m(self) -> tuple[float, ...]:
+        """Distances s (m) where the surface steps toward or away from the tool: crossing one is an event
+        after which the harness allows the force a transient (:mod:`fti.metrics`). None by default."""
+        return ()
+
     def max_abs_slope(self) -> float:
         """max over all s of |d delta / ds|."""
         raise NotImplementedError
@@ -353,6 +358,9 @@ class Step(WallProfile):
 
     def kinks(self) -> tuple[float, ...]:
         return () if self.height_m == 0.0 else (self.position_m, self.position_m + self.ramp_length_m)
+
+    def disturbance_positions_m(self) -> tuple[float, ...]:
+        return () if self.height_m == 0.0 else (self.position_m,)
 
     def max_abs_slope(self) -> float:
         return 0.0 if self.height_m == 0.0 else self.ramp_slope

@@ -159,3 +159,8 @@ def test_position_rmse():
 def test_scenario_events():
     assert f_d_steps(load_scenario("paper/fig8")) == [] and disturbances(load_scenario("paper/fig8")) == [5.0]
     assert disturbances(load_scenario("paper/fig6")) == []
+    cfg = load_scenario("paper/fig6").to_config()
+    cfg["wall"]["profile"] = {"kind": "step", "height_m": 0.003, "position_m": 0.2}
+    # the minimum-jerk move of 0.4 m over 0.5..9.5 s is symmetric: s_d = 0.2 m at its midpoint, t = 5 s
+    (t_step,) = disturbances(load_scenario(cfg))
+    assert t_step == pytest.approx(5.0, abs=DT)
