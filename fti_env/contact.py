@@ -108,14 +108,21 @@ class SpringWallContact:
         A new direction (gear) also needs the actuator's length and moment arm that ``mj_step1``
         computed with the old one: ``mj_transmission`` redoes them, else the first substep after a
         change of slope would press with the old line's length (hundreds of N at an indent's kink)."""
-        c = x_e_m - slope * z_m
+        gear_z, bias0, bias1 = self.tangent(k_e_n_per_m, x_e_m, slope, z_m)
         gear = self.m.actuator_gear[self.act]
-        if gear[2] != -slope:
-            gear[2] = -slope
+        if gear[2] != gear_z:
+            gear[2] = gear_z
             mujoco.mj_transmission(self.m, d)
         bias = self.m.actuator_biasprm[self.act]
-        bias[0] = k_e_n_per_m * c
-        bias[1] = -k_e_n_per_m
+        bias[0] = bias0
+        bias[1] = bias1
+
+    @staticmethod
+    def tangent(k_e_n_per_m, x_e_m, slope, z_m):
+        """The actuator's gear z and affine bias (b0, b1) for the tangent line at height z; floats or
+        arrays (the batched plant, :mod:`fti_env.vector_env`, calls it on every sub-env at once)."""
+        c = x_e_m - slope * z_m
+        return -slope, k_e_n_per_m * c, -k_e_n_per_m
 
     def force_n(self, d: mujoco.MjData, k_e_n_per_m: float, penetration_m: float) -> float:
         """True normal force k_e(t) * max(0, x - x_e(s)) at the current state (N), eq. (4)."""

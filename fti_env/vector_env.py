@@ -45,6 +45,7 @@ from gymnasium.vector.utils import batch_space
 from fti_env import observation as obs_layout
 from fti_env.arm import N_JOINTS, InnerLoopGains, solve_start_pose
 from fti_env.batched_plant import BatchedInnerLoop, CpuPhysics, SensorBank
+from fti_env.contact import SpringWallContact
 from fti_env.force_sensor import ForceSensor
 from fti_env import force_tracking_v1 as v1
 from fti_env.force_tracking_v0 import MAX_JOINT_SPEED_RAD_S
@@ -217,10 +218,7 @@ class ForceTrackingVectorEnv(VectorEnv):
         if s is None:
             s = self.physics.site_xpos[ids, self.physics.site, 2] - self.z0[ids]
         x_e, slope = self._surface(ids, s, slopes=True)
-        k_e = self._k_e[ids, sub]
-        z = self.z0[ids] + s
-        c = x_e - slope * z
-        self.physics.set_wall(ids, -slope, k_e * c, -k_e)
+        self.physics.set_wall(ids, *SpringWallContact.tangent(self._k_e[ids, sub], x_e, slope, self.z0[ids] + s))
 
     def _measure(self, ids: np.ndarray, k: np.ndarray) -> None:
         """Wall state, true and measured force at the current state of sub-envs ``ids`` (sample k); the wall is
