@@ -7,11 +7,12 @@ with a family draws one member from the env's ``np_random``:
 | key | meaning | draw |
 |---|---|---|
 | ``k_e_n_per_m: [lo, hi]`` | wall stiffness | log-uniform |
-| ``stiffness_switch_probability`` | chance of one abrupt k_e switch at a time uniform over the middle half | Bernoulli |
+| ``stiffness_switch_probability`` | chance of one abrupt k_e switch | Bernoulli |
+| ``stiffness_switch_time_fraction: [lo, hi]`` | the switch time as a fraction of ``duration_s`` (rounded to 1 ms) | uniform |
 | ``stiffness_switch_ratio: [lo, hi]`` | new k_e / old k_e at the switch (the paper's Fig. 8 halves it) | log-uniform |
 | ``profiles: {kind: {param: [lo, hi]}}`` | surface profiles to pick from, each with its parameters' ranges | uniform choice of kind (in file order); each ranged parameter uniform, a number fixed, one left out at the kind's default (:meth:`fti_env.wall_profile.WallProfile.draw`) |
 | ``f_d_n: [lo, hi]`` | desired force level | uniform |
-| ``force_kinds: [...]`` | f_d(t) shapes: constant, step, ramp, sine | uniform choice |
+| ``force_kinds: {kind: {param: [lo, hi]}}`` | f_d(t) shapes to pick from around the drawn f_d level, each with its draw parameters' ranges | uniform choice of kind (in file order); each ranged parameter uniform, a number fixed; every draw parameter given (:meth:`fti_env.desired_force.DesiredForce.draw`) |
 | ``x_e_offset_m: [lo, hi]`` | true wall location minus the nominal 0.4 m | uniform |
 | ``x_d_depth_m: [lo, hi]`` | x_d minus the nominal 0.4 m | uniform |
 | ``noise_probability`` | chance that the sensor is noisy (else ideal) | Bernoulli |
@@ -25,15 +26,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fti_env.desired_force import FORCE_KINDS
+from fti_env.desired_force import force_class
 from fti_env.scenario import Scenario
-from fti_env.validation import ConfigError, as_float, check_keys, choice, float_list
+from fti_env.validation import ConfigError, as_float, check_keys, float_list
 from fti_env.wall_profile import profile_class
 
 X_E_NOMINAL_M = 0.4
 MAX_DRAWS = 100
-_FAMILY_KEYS = ["k_e_n_per_m", "stiffness_switch_probability", "stiffness_switch_ratio", "profiles", "f_d_n", "force_kinds",
-                "x_e_offset_m", "x_d_depth_m", "noise_probability", "noise_std_n"]
+_FAMILY_KEYS = ["k_e_n_per_m", "stiffness_switch_probability", "stiffness_switch_time_fraction", "stiffness_switch_ratio",
+                "profiles", "f_d_n", "force_kinds", "x_e_offset_m", "x_d_depth_m", "noise_probability", "noise_std_n"]
 
 
 def _range(field: str, value, positive_values: bool = False) -> tuple[float, float]:
@@ -47,17 +48,24 @@ def _probability(field: str, value) -> float:
     return as_float(field, value, low=0.0, high=1.0)
 
 
+def _fraction_range(field: str, value) -> tuple[float, float]:
+    lo, hi = _range(field, value)
+    return _probability(f"{field}[0]", lo), _probability(f"{field}[1]", hi)
+
+
 @dataclass(frozen=True)
 class ScenarioFamily:
     name: str
     base: dict
     k_e_n_per_m: tuple[float, float]
     stiffness_switch_probability: float
+    stiffness_switch_time_fraction: tuple[float, float]
     stiffness_switch_ratio: tuple[float, float]
     profiles: tuple[str, ...]
     profile_ranges: dict
     f_d_n: tuple[float, float]
     force_kinds: tuple[str, ...]
+    force_ranges: dict
     x_e_offset_m: tuple[float, float]
     x_d_depth_m: tuple[float, float]
     noise_probability: float
@@ -70,8 +78,7 @@ class ScenarioFamily:
             cfg = check_keys(source, cfg, ["name", "description", "family", "base"], required=["family"])
             f = check_keys("family", cfg["family"], _FAMILY_KEYS, required=_FAMILY_KEYS)
             profile_ranges = _profile_ranges(f["profiles"])
-            for i, k in enumerate(f["force_kinds"] if isinstance(f["force_kinds"], list) else [None]):
-                choice(f"family.force_kinds[{i}]", k, FORCE_KINDS)
+            force_ranges = _force_ranges(f["force_kinds"])
             base = dict(cfg.get("base") or {})
             for key in ("wall", "force", "x_d_m", "sensor", "name"):
                 if key in base:
@@ -81,10 +88,12 @@ class ScenarioFamily:
                 k_e_n_per_m=_range("family.k_e_n_per_m", f["k_e_n_per_m"], positive_values=True),
                 stiffness_switch_probability=_probability("family.stiffness_switch_probability",
                                                           f["stiffness_switch_probability"]),
+                stiffness_switch_time_fraction=_fraction_range("family.stiffness_switch_time_fraction",
+                                                               f["stiffness_switch_time_fraction"]),
                 stiffness_switch_ratio=_range("family.stiffness_switch_ratio", f["stiffness_switch_ratio"],
                                               positive_values=True),
                 profiles=tuple(profile_ranges), profile_ranges=profile_ranges, f_d_n=_range("family.f_d_n", f["f_d_n"], positive_values=True),
-                force_kinds=tuple(f["force_kinds"]),
+                force_kinds=tuple(force_ranges), force_ranges=force_ranges,
                 x_e_offset_m=_range("family.x_e_offset_m", f["x_e_offset_m"]),
                 x_d_depth_m=_range("family.x_d_depth_m", f["x_d_depth_m"]),
                 noise_probability=_probability("family.noise_probability", f["noise_probability"]),
@@ -115,14 +124,15 @@ class ScenarioFamily:
         if rng.uniform() < self.stiffness_switch_probability:
             r_lo, r_hi = self.stiffness_switch_ratio
             k_e2 = k_e * float(math.exp(rng.uniform(math.log(r_lo), math.log(r_hi))))
-            t_sw = round(float(rng.uniform(0.25, 0.75)) * duration, 3)
+            t_sw = round(float(rng.uniform(*self.stiffness_switch_time_fraction)) * duration, 3)
             stiffness = {"kind": "piecewise", "k_e_n_per_m": [k_e, k_e2], "switch_times_s": [t_sw]}
         else:
             stiffness = {"kind": "constant", "k_e_n_per_m": k_e}
         kind = str(rng.choice(self.profiles))
         profile = profile_class(kind).draw(self.profile_ranges[kind], rng)
         f_d = float(rng.uniform(*self.f_d_n))
-        force = _draw_force(str(rng.choice(self.force_kinds)), f_d, duration, rng)
+        force_kind = str(rng.choice(self.force_kinds))
+        force = force_class(force_kind).draw(self.force_ranges[force_kind], f_d, duration, rng)
         sensor = "ideal"
         if rng.uniform() < self.noise_probability:
             sensor = {"noise_std_n": float(rng.uniform(*self.noise_std_n)), "lowpass_hz": 200.0}
@@ -147,13 +157,10 @@ def _profile_ranges(cfg) -> dict[str, dict]:
             for kind, ranges in cfg.items()}
 
 
-def _draw_force(kind: str, f_d: float, duration: float, rng: np.random.Generator) -> dict:
-    if kind == "constant":
-        return {"kind": "constant", "f_d_n": f_d}
-    if kind == "step":
-        return {"kind": "step", "f_d_n": [f_d, f_d * float(rng.uniform(0.5, 1.5))],
-                "switch_times_s": [round(float(rng.uniform(0.4, 0.7)) * duration, 3)]}
-    if kind == "ramp":
-        return {"kind": "ramp", "from_n": f_d, "to_n": f_d * float(rng.uniform(0.5, 1.5)),
-                "start_s": 0.3 * duration, "end_s": 0.7 * duration}
-    return {"kind": "sine", "mean_n": f_d, "amplitude_n": 0.2 * f_d, "frequency_hz": float(rng.uniform(0.2, 1.0))}
+def _force_ranges(cfg) -> dict[str, dict]:
+    """``{kind: {param: (lo, hi) | value}}`` from the family's ``force_kinds`` mapping."""
+    if not isinstance(cfg, dict) or not cfg:
+        raise ConfigError("family.force_kinds: expected a non-empty mapping {kind: {param: [low, high], ...}}, "
+                          f"got {cfg!r}")
+    return {str(kind): force_class(kind, "family.force_kinds").parse_ranges(ranges, f"family.force_kinds.{kind}")
+            for kind, ranges in cfg.items()}

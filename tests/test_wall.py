@@ -266,7 +266,7 @@ def _family_with(tmp_path, **family):
 def test_family_redraws_what_the_feasibility_rules_refuse(tmp_path):
     """f_d drawn in [200, 320] N with force kind constant: draws at or above the 300 N safety limit are
     refused by the scenario checks and drawn again, so every member the family returns is below it."""
-    fam = load_scenario(_family_with(tmp_path, f_d_n=[200.0, 320.0], force_kinds=["constant"]))
+    fam = load_scenario(_family_with(tmp_path, f_d_n=[200.0, 320.0], force_kinds={"constant": {}}))
     rng = np.random.default_rng(1)
     levels = [fam.sample(rng).force.max_n() for _ in range(40)]
     assert max(levels) < 300.0 and min(levels) >= 200.0
@@ -274,7 +274,7 @@ def test_family_redraws_what_the_feasibility_rules_refuse(tmp_path):
 
 def test_family_with_no_feasible_draw_is_a_clear_error(tmp_path):
     with pytest.raises(ConfigError, match=r"no valid draw in 100 tries; the last: .*f_d"):
-        load_scenario(_family_with(tmp_path, f_d_n=[400.0, 500.0], force_kinds=["constant"]))
+        load_scenario(_family_with(tmp_path, f_d_n=[400.0, 500.0], force_kinds={"constant": {}}))
 
 
 def test_adding_a_kind_is_one_class_and_its_yaml_ranges(tmp_path):

@@ -3,6 +3,7 @@ description: "Held-out family: wider ranges (k_e beyond training on both sides, 
 family:
   k_e_n_per_m: [7.0e+2, 2.0e+5]          # log-uniform
   stiffness_switch_probability: 0.25
+  stiffness_switch_time_fraction: [0.25, 0.75]  # the switch time / duration_s, uniform (the middle half)
   stiffness_switch_ratio: [0.4, 2.5]   # new / old k_e, log-uniform: a jump at fixed penetration scales f by it
   profiles:                            # kind: {parameter: [low, high] (uniform) | value (fixed)}; kind uniform
     flat: {}
@@ -12,7 +13,11 @@ family:
     sinusoid: {amplitude_m: [0.0005, 0.0045], wavelength_m: [0.06, 0.25], phase_rad: [0.0, 6.283185307179586]}
     step: {height_m: [0.001, 0.0045], position_m: [0.08, 0.32], ramp_slope: [0.05, 0.15]}
   f_d_n: [15.0, 90.0]
-  force_kinds: [constant, step, ramp, sine]
+  force_kinds:                         # kind: {draw parameter: [low, high] (uniform) | value (fixed)}; kind uniform
+    constant: {}                       # f_d
+    step: {ratio: [0.5, 1.5], switch_time_fraction: [0.4, 0.7]}       # f_d, then f_d * ratio from fraction * duration
+    ramp: {ratio: [0.5, 1.5], start_fraction: 0.3, end_fraction: 0.7}  # f_d to f_d * ratio over [start, end] * duration
+    sine: {amplitude_ratio: 0.2, frequency_hz: [0.2, 1.0]}             # f_d + f_d * amplitude_ratio sin(2 pi f t)
   x_e_offset_m: [-0.015, 0.015]
   x_d_depth_m: [0.0, 0.05]
   noise_probability: 0.5
