@@ -1,8 +1,9 @@
-"""The env of the agents' v1 methods: a *schedule* (what a policy's action means, and
-the classical law it acts through) run inside ``FTI/ForceTracking-v0`` once per decision.
+"""The env of the agents' decision-rate methods: a *schedule* (what a policy's action means,
+and the classical law it acts through) run inside ``FTI/ForceTracking-v0`` once per decision.
 
 The same schedule object is what :class:`agents.policy_controller.PolicyController`
 runs at evaluation, so a policy acts on exactly what it was trained on by construction.
+``FTI/GainTuning-v0`` (:mod:`agents.gain_tuning_v0`, with its own fixed terminal penalty),
 ``FTI/GainTuning-v1`` (:mod:`agents.gain_tuning_v1`) and ``FTI/Residual-v0``
 (:mod:`agents.residual_v0`) are this env with their schedule.
 
@@ -45,7 +46,7 @@ class DecisionEnv(gym.Env, EzPickle):
                  render_mode: str | None = None, ezpickle_args: tuple = ()):
         EzPickle.__init__(self, *ezpickle_args)
         self.schedule = schedule
-        self.n_inner = schedule.n
+        self.n_inner = schedule.n  # validated by the schedule
         self.randomize = DomainRandomization.from_config(randomize)
         self.inner = gym.make("FTI/ForceTracking-v0", scenario=scenario, render_mode=render_mode).unwrapped
         self._plant = PlantRandomizer(self.inner) if self.randomize else None
@@ -107,9 +108,17 @@ class DecisionEnv(gym.Env, EzPickle):
         self._obs = obs
         self._left -= 1
         terms = {"reward_tracking": track / n, "reward_safety": safety / n, "reward_contact": contact / n,
-                 "reward_terminal": -WORST_DECISION_REWARD * max(self._left, 0) if terminated else 0.0}
-        info = {**info, **terms, **self.schedule.trace()}
+                 "reward_terminal": self._terminal_reward(max(self._left, 0)) if terminated else 0.0}
+        info = {**info, **terms, **self._step_info()}
         return self.schedule.features(), sum(terms.values()), terminated, truncated, info
+
+    def _terminal_reward(self, decisions_left: int) -> float:
+        """The reward of a terminating decision: the worst the decisions left could have earned."""
+        return -WORST_DECISION_REWARD * decisions_left
+
+    def _step_info(self) -> dict:
+        """What a step adds to ``info``: the schedule's internal signals."""
+        return self.schedule.trace()
 
     def render(self):
         return self.inner.render()

@@ -40,12 +40,13 @@ from collections import deque
 
 import numpy as np
 
-from baselines.lee_buss import LeeBuss, LeeBussGains
+from baselines.lee_buss import PAPER_GAINS, LeeBuss, LeeBussGains
 from fti_env.observation import IDX
+from fti_env.validation import as_int
 
-CENTRE = {"k_f": 5.07, "k_v_s": 1.16e-3, "b_n_s_per_m": 9.42e5}
-LOW = {"k_f": 1.0e-2, "k_v_s": 1.0e-8, "b_n_s_per_m": 1.0e2}
-HIGH = {"k_f": 1.0e3, "k_v_s": 26.0, "b_n_s_per_m": 1.0e9}
+CENTRE = {"k_f": 5.07, "k_v_s": 1.16e-3, "b_n_s_per_m": 9.42e5}  # the tuned preset as frozen for v0
+LOW = {"k_f": 1.0e-2, "k_v_s": 1.0e-8, "b_n_s_per_m": PAPER_GAINS.b_n_s_per_m}
+HIGH = {"k_f": PAPER_GAINS.k_f, "k_v_s": PAPER_GAINS.k_v_s, "b_n_s_per_m": 1.0e9}
 GAIN_ORDER = ("k_f", "k_v_s", "b_n_s_per_m")
 N_ACTIONS = len(GAIN_ORDER)
 HISTORY = 4
@@ -59,7 +60,7 @@ def action_to_gains(action) -> LeeBussGains:
     for name, u in zip(GAIN_ORDER, a):
         end = HIGH[name] if u >= 0 else LOW[name]
         values[name] = CENTRE[name] * (end / CENTRE[name]) ** abs(u)
-    return LeeBussGains(m_kg=1.0, k0_n_per_m=1.0e3, **values)
+    return LeeBussGains(m_kg=PAPER_GAINS.m_kg, k0_n_per_m=PAPER_GAINS.k0_n_per_m, **values)
 
 
 def gains_to_action(gains: LeeBussGains) -> np.ndarray:
@@ -130,7 +131,9 @@ class GainScheduler:
     by the env (training) and by the policy controller (evaluation):
 
     1. :meth:`reset` with the episode's first observation returns the first features;
-    2. per decision, :meth:`decide` applies an action (gains via :func:`action_to_gains`);
+    2. per decision, :meth:`decide` applies an action (gains via :meth:`gains_for`, here
+       :func:`action_to_gains`; a subclass such as ``agents.gain_tuning_v1.GainSchedulerV1``
+       overrides the map, the features and what it observes, and keeps this loop);
     3. per control step, :meth:`act` maps the current observation to the env's action and
        :meth:`observe` records the observation that step produced;
     4. :meth:`features` closes the decision window and returns the next features.
@@ -140,24 +143,29 @@ class GainScheduler:
     action_shape = (N_ACTIONS,)
 
     def __init__(self, control_steps_per_decision: int):
-        self.n = int(control_steps_per_decision)
-        self.window = GainScheduleFeatures()
-        self.law = LeeBuss(action_to_gains(np.zeros(N_ACTIONS)))
+        self.n = as_int("control_steps_per_decision", control_steps_per_decision, low=1)
+        self.window = GainScheduleFeatures(self.action_shape[0])
+        self.dt_s = math.nan  # the control period, set by reset
         self._action = None
+
+    def gains_for(self, action) -> LeeBussGains:
+        """The gains an action means (v0: :func:`action_to_gains`)."""
+        return action_to_gains(action)
 
     def reset(self, obs: np.ndarray, dt_s: float, x_dc_scale_m: float) -> np.ndarray:
         """Start an episode at the centre gains; the features of the first observation."""
-        self.law = LeeBuss(action_to_gains(np.zeros(N_ACTIONS)))
+        self.dt_s = float(dt_s)
+        self.law = LeeBuss(self.gains_for(np.zeros(self.action_shape)))
         self.law.reset(dt_s, x_dc_scale_m)
         self._action = None
         self.window.reset(obs)
-        self.window.add(obs)
+        self.observe(obs)
         return self.features()
 
     def decide(self, action) -> None:
         """Apply one decision: the action's gains hold until the next one."""
         self._action = action
-        self.law.set_gains(action_to_gains(action))
+        self.law.set_gains(self.gains_for(action))
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         """The env's action (x_dc / x_dc_scale_m) for one control step."""

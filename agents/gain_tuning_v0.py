@@ -51,79 +51,23 @@ from __future__ import annotations
 
 from typing import Any
 
-import gymnasium as gym
-import numpy as np
-from gymnasium import spaces
-from gymnasium.utils import EzPickle
-
-from agents.gain_schedule import N_ACTIONS, N_FEATURES, GainScheduler
-from fti_env.safety import SAFETY_FACTOR
-from fti_env.validation import as_int
+from agents.decision_env import DecisionEnv
+from agents.gain_schedule import GainScheduler
 
 TERMINAL_PENALTY = 50.0
 
 
-class GainTuningEnv(gym.Env, EzPickle):
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+class GainTuningEnv(DecisionEnv):
+    """:class:`agents.decision_env.DecisionEnv` over :class:`agents.gain_schedule.GainScheduler`,
+    with v0's fixed terminal penalty and the gains in ``info["gains"]`` (frozen)."""
 
     def __init__(self, scenario: Any = "random/train", control_steps_per_decision: int = 10,
                  render_mode: str | None = None):
-        EzPickle.__init__(self, scenario, control_steps_per_decision, render_mode)
-        self.n_inner = as_int("control_steps_per_decision", control_steps_per_decision, low=1)
-        self.inner = gym.make("FTI/ForceTracking-v0", scenario=scenario, render_mode=render_mode).unwrapped
-        self.render_mode = render_mode
-        self.schedule = GainScheduler(self.n_inner)
-        self.action_space = spaces.Box(-1.0, 1.0, shape=(N_ACTIONS,), dtype=np.float32)
-        self.observation_space = spaces.Box(-np.inf, np.inf, shape=(N_FEATURES,), dtype=np.float32)
+        super().__init__(GainScheduler(control_steps_per_decision), scenario, None, render_mode,
+                         ezpickle_args=(scenario, control_steps_per_decision, render_mode))
 
-    @property
-    def scenario(self):
-        return self.inner.scenario
+    def _terminal_reward(self, decisions_left: int) -> float:
+        return -TERMINAL_PENALTY
 
-    @property
-    def decision_hz(self) -> float:
-        """Decisions per second: the scenario's control rate over the control steps per decision."""
-        return self.scenario.control_hz / self.n_inner
-
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
-        super().reset(seed=seed)
-        # the inner env draws the scenario and sensor noise from its own RNG, seeded from ours
-        obs, info = self.inner.reset(seed=int(self.np_random.integers(2**31 - 1)), options=options)
-        self._obs = obs
-        self._had_contact = False
-        self.metadata = {**self.metadata, "render_fps": self.decision_hz}  # one frame per step
-        return self.schedule.reset(obs, self.inner.dt, self.inner.x_dc_scale_m), info
-
-    def step(self, action):
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
-        if a.shape != (N_ACTIONS,) or not np.all(np.isfinite(a)):
-            raise ValueError(f"action: expected {N_ACTIONS} finite numbers, got {action!r}")
-        self.schedule.decide(a)
-        track = safety = contact = 0.0
-        obs, n = self._obs, 0
-        terminated = truncated = False
-        info: dict = {}
-        for _ in range(self.n_inner):
-            obs, _, terminated, truncated, info = self.inner.step(self.schedule.act(obs))
-            self.schedule.observe(obs)
-            n += 1
-            f, f_d = info["f_true_n"], info["f_d_n"]
-            track -= min(abs(f_d - f) / f_d, 2.0)
-            safety -= float(f > SAFETY_FACTOR * f_d)
-            if f > 0:
-                self._had_contact = True
-            elif self._had_contact:
-                contact -= 1.0
-            if terminated or truncated:
-                break
-        self._obs = obs
-        terms = {"reward_tracking": track / n, "reward_safety": safety / n, "reward_contact": contact / n,
-                 "reward_terminal": -TERMINAL_PENALTY if terminated else 0.0}
-        info = {**info, **terms, "gains": self.schedule.gains.to_dict()}
-        return self.schedule.features(), sum(terms.values()), terminated, truncated, info
-
-    def render(self):
-        return self.inner.render()
-
-    def close(self):
-        self.inner.close()
+    def _step_info(self) -> dict:
+        return {"gains": self.schedule.gains.to_dict()}

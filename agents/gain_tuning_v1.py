@@ -53,17 +53,16 @@ import math
 import numpy as np
 
 from agents.decision_env import DecisionEnv
-from agents.gain_schedule import GainScheduleFeatures
-from baselines.lee_buss import LeeBuss, LeeBussGains
+from agents.gain_schedule import GainScheduler
+from baselines.lee_buss import PAPER_GAINS, LeeBussGains
 from fti_env.observation import IDX
-from fti_env.validation import as_int
 
-K0_N_PER_M = 1.0e3
+K0_N_PER_M = PAPER_GAINS.k0_n_per_m  # 1e3 N/m, as v0
 K_E_PRIOR_N_PER_M = 1.0e4
 K_E_RANGE_N_PER_M = (1.0e2, 1.0e6)
 VAR_PRIOR_M2 = 1.0e-8  # (0.1 mm)^2 of pseudo-variance at the prior
 FORGETTING = 0.995  # per control step: a memory of about 200 steps
-# (a = -1, a = 0, a = +1) in log10
+# (a = -1, a = 0, a = +1) in log10, frozen with v1 (the centres rounded from v0's frozen centre)
 AXES = {"loop_gain": (1.0, math.log10(5069.0), 6.0), "rho": (-3.0, math.log10(0.054), 0.0),
         "k_v_s": (-8.0, math.log10(1.16e-3), -2.0)}
 N_ACTIONS = len(AXES)
@@ -112,64 +111,47 @@ class StiffnessEstimate:
         return float(min(max(k, K_E_RANGE_N_PER_M[0]), K_E_RANGE_N_PER_M[1]))
 
 
-class GainSchedulerV1:
-    """The v1 schedule (the loop of :class:`agents.gain_schedule.GainScheduler` with v1's action and features)."""
+class GainSchedulerV1(GainScheduler):
+    """The v0 loop (:class:`agents.gain_schedule.GainScheduler`) with v1's action map, k_e estimate and features."""
 
     observation_shape = (N_FEATURES,)
     action_shape = (N_ACTIONS,)
 
     def __init__(self, control_steps_per_decision: int):
-        self.n = as_int("control_steps_per_decision", control_steps_per_decision, low=1)
-        self.window = GainScheduleFeatures(N_ACTIONS)
+        super().__init__(control_steps_per_decision)
         self.k_e = StiffnessEstimate()
-        self.law = LeeBuss(self.gains_for(np.zeros(N_ACTIONS)))
-        self._action = None
 
-    def gains_for(self, action, dt_s: float = 0.002) -> LeeBussGains:
+    def gains_for(self, action) -> LeeBussGains:
         a = np.clip(np.asarray(action, dtype=np.float64).reshape(-1), -1.0, 1.0)
         loop = _axis(a[0], AXES["loop_gain"])
         rho = _axis(a[1], AXES["rho"])
-        b = loop * K_E_PRIOR_N_PER_M * dt_s / (2.0 * rho)
-        return LeeBussGains(m_kg=1.0, k0_n_per_m=K0_N_PER_M, k_f=(loop - 1.0) / K0_N_PER_M,
+        b = loop * K_E_PRIOR_N_PER_M * self.dt_s / (2.0 * rho)
+        return LeeBussGains(m_kg=PAPER_GAINS.m_kg, k0_n_per_m=K0_N_PER_M, k_f=(loop - 1.0) / K0_N_PER_M,
                             k_v_s=_axis(a[2], AXES["k_v_s"]), b_n_s_per_m=b)
 
     def rho(self) -> float:
+        """The loop speed of the gains in force over the rule's limit, on the estimated wall."""
         g = self.law.gains
-        return (1.0 + g.k0_n_per_m * g.k_f) * self.k_e.k_e_n_per_m * self._dt / (2.0 * g.b_n_s_per_m)
+        return (1.0 + g.k0_n_per_m * g.k_f) * self.k_e.k_e_n_per_m * self.dt_s / (2.0 * g.b_n_s_per_m)
 
     def reset(self, obs: np.ndarray, dt_s: float, x_dc_scale_m: float) -> np.ndarray:
-        self._dt = float(dt_s)
         self.k_e.reset()
-        self.law = LeeBuss(self.gains_for(np.zeros(N_ACTIONS), self._dt))
-        self.law.reset(dt_s, x_dc_scale_m)
-        self._action = None
-        self.window.reset(obs)
-        self.observe(obs)
-        return self.features()
-
-    def decide(self, action) -> None:
-        self._action = action
-        self.law.set_gains(self.gains_for(action, self._dt))
-
-    def act(self, obs: np.ndarray) -> np.ndarray:
-        return self.law.act(obs)
+        return super().reset(obs, dt_s, x_dc_scale_m)
 
     def observe(self, obs: np.ndarray) -> None:
-        self.window.add(obs)
+        super().observe(obs)
         self.k_e.add(float(obs[IDX["x_m"]]), float(obs[IDX["f_n"]]))
 
     def features(self) -> np.ndarray:
         o = np.empty(N_FEATURES, dtype=np.float32)
-        o[:14 + N_ACTIONS] = self.window.features(self._action)
+        o[:14 + N_ACTIONS] = super().features()
         o[-3] = math.log10(self.k_e.k_e_n_per_m / K_E_PRIOR_N_PER_M)
         o[-2] = math.log10(1.0 + self.k_e.var_x_m2 / VAR_PRIOR_M2)
         o[-1] = math.log10(max(self.rho(), 1e-12))
         return o
 
     def trace(self) -> dict[str, float]:
-        g = self.law.gains
-        return {**self.law.trace(), "k_f": g.k_f, "k_v_s": g.k_v_s, "b_n_s_per_m": g.b_n_s_per_m,
-                "k_e_hat_n_per_m": self.k_e.k_e_n_per_m, "rho": self.rho()}
+        return {**super().trace(), "k_e_hat_n_per_m": self.k_e.k_e_n_per_m, "rho": self.rho()}
 
 
 def schedule_from_kwargs(env_kwargs: dict) -> GainSchedulerV1:

@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from fti_env.config_files import read_yaml
 from fti_env.validation import ConfigError
 
 PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
@@ -122,9 +123,10 @@ _ZooLoader.add_constructor(
     if isinstance(node, yaml.SequenceNode) else {})
 
 
-def _read_yaml(path: Path, loader=yaml.SafeLoader) -> dict:
+def _read_zoo_yaml(path: Path) -> dict:
+    """An RL Zoo ``args.yml`` / ``config.yml`` (RL Zoo dumps OrderedDicts, which strict YAML refuses)."""
     try:
-        data = yaml.load(path.read_text(), Loader=loader) or {}
+        data = yaml.load(path.read_text(), Loader=_ZooLoader) or {}
     except yaml.YAMLError as exc:
         raise ConfigError(f"policy: {path}: malformed YAML ({exc})") from None
     if not isinstance(data, dict):
@@ -135,8 +137,8 @@ def _read_yaml(path: Path, loader=yaml.SafeLoader) -> dict:
 def _zoo_dir(folder: Path) -> tuple[Path, Path, dict] | None:
     """(model, vecnormalize path, record) of an RL Zoo log directory, or None if it is not one."""
     for sub in sorted(p for p in folder.iterdir() if p.is_dir() and (p / "args.yml").is_file()):
-        args = _read_yaml(sub / "args.yml", _ZooLoader)
-        hyper = _read_yaml(sub / "config.yml", _ZooLoader) if (sub / "config.yml").is_file() else {}
+        args = _read_zoo_yaml(sub / "args.yml")
+        hyper = _read_zoo_yaml(sub / "config.yml") if (sub / "config.yml").is_file() else {}
         model = folder / f"{sub.name}.zip"
         record = {"algo": args.get("algo"), "env_id": args.get("env"), "env_kwargs": hyper.get("env_kwargs") or {},
                   "normalize": hyper.get("normalize", False)}
@@ -157,7 +159,9 @@ def _policy_files(spec: str) -> tuple[Path, Path, dict | None]:
     else:
         model, path = path, path.parent
     cfg = path / "config.yml"
-    record = _read_yaml(cfg) if cfg.is_file() else None
+    record = read_yaml(cfg) if cfg.is_file() else None  # fti's own run record: strict YAML
+    if record is not None and not isinstance(record, dict):
+        raise ConfigError(f"policy: {cfg}: expected a mapping (the run record fti train writes)")
     if record is not None and spec in ALGOS:
         record.setdefault("algo", spec)
     return model, path / "vecnormalize.pkl", record

@@ -27,14 +27,15 @@ def test_stiffness_estimate_recovers_a_known_wall():
 
 def test_v1_action_sets_the_loop_speed_against_its_sampled_limit():
     s = GainSchedulerV1(10)
-    g = s.gains_for(np.zeros(3), dt_s=0.002)
+    s.dt_s = 0.002  # the control period, as reset sets it
+    g = s.gains_for(np.zeros(3))
     # centre: the tuned preset (k_f 5.07, b 9.42e5) at the prior k_e, b = 5069 * 1e4 * 0.002 / (2 * 0.054)
     assert g.k_f == pytest.approx(5.068, rel=1e-3) and g.b_n_s_per_m == pytest.approx(9.387e5, rel=1e-3)
     for x in np.linspace(0.400, 0.402, 50):  # the estimate is an observation: the action's gains ignore it
         s.k_e.add(x, 5.0e4 * (x - 0.399))
-    assert s.k_e.k_e_n_per_m > 2e4 and s.gains_for(np.zeros(3), dt_s=0.002) == g
+    assert s.k_e.k_e_n_per_m > 2e4 and s.gains_for(np.zeros(3)) == g
     for a1, rho in ((1.0, 1.0), (-1.0, 1e-3), (0.5, math.sqrt(0.054))):
-        g = s.gains_for([0.3, a1, 0.0], dt_s=0.002)
+        g = s.gains_for([0.3, a1, 0.0])
         loop = 1.0 + g.k0_n_per_m * g.k_f
         assert loop * K_E_PRIOR_N_PER_M * 0.002 / (2.0 * g.b_n_s_per_m) == pytest.approx(rho, rel=1e-9)
 
