@@ -25,28 +25,56 @@ K_v = 240 1/s). It changes with the pose through Lambda only.
 
 from __future__ import annotations
 
+import math
+
 import gymnasium as gym
 import mujoco
 import numpy as np
+
+from fti.rollout import run_episode
+
+
+class HoldXdc:
+    """An open-loop controller (the :mod:`fti.rollout` interface) that commands the same x_dc (m) every step."""
+
+    def __init__(self, x_dc_m: float):
+        self.x_dc_m = float(x_dc_m)
+
+    def reset(self, dt_s: float, x_dc_scale_m: float) -> None:
+        self._action = np.array([self.x_dc_m / x_dc_scale_m], np.float32)
+
+    def act(self, obs) -> np.ndarray:
+        return self._action
+
+
+class SineXc:
+    """An open-loop controller that moves x_c = x_d + A sin(omega t) along the wall normal: the command of
+    step k (taking the plant from t_k to t_k+1) is x_c(t_k+1), i.e. x_dc = x_d - x_c(t_k+1)."""
+
+    def __init__(self, x_d_m: float, amplitude_m: float, omega_rad_s: float):
+        self.x_d_m, self.amplitude_m, self.omega_rad_s = float(x_d_m), float(amplitude_m), float(omega_rad_s)
+
+    def reset(self, dt_s: float, x_dc_scale_m: float) -> None:
+        self.dt_s, self.x_dc_scale_m, self.k = dt_s, x_dc_scale_m, 0
+
+    def act(self, obs) -> np.ndarray:
+        x_c = self.x_d_m + self.amplitude_m * math.sin(self.omega_rad_s * (self.k + 1) * self.dt_s)
+        self.k += 1
+        return np.array([(self.x_d_m - x_c) / self.x_dc_scale_m], np.float32)
 
 
 def free_space_tracking() -> dict:
     cfg = {"name": "free-space", "wall": {"x_e_m": 0.45, "stiffness": {"kind": "constant", "k_e_n_per_m": 1e4}},
            "force": {"kind": "constant", "f_d_n": 50}, "x_d_m": 0.40, "initial": {"kind": "approach", "gap_m": 0.05}}
     env = gym.make("FTI/ForceTracking-v0", scenario=cfg)
-    env.reset(seed=0)
+    tr = run_episode(env, HoldXdc(0.0), seed=0)
     sc = env.unwrapped.scenario
-    e_x, e_s, f_max = [], [], 0.0
-    for _ in range(sc.n_control_steps):
-        _, _, term, trunc, info = env.step(np.array([0.0], np.float32))
-        e_x.append(info["x_m"] - info["x_c_m"])
-        e_s.append(info["s_m"] - sc.motion(info["t_s"])[0])
-        f_max = max(f_max, info["f_true_n"])
-        if term or trunc:
-            break
-    e_x, e_s = np.abs(e_x), np.abs(e_s)
+    steps = slice(1, None)  # the rows after each step (row 0 is the reset)
+    e_x = np.abs(tr["x_m"][steps] - tr["x_c_m"][steps])
+    e_s = np.abs(tr["s_m"][steps] - np.array([sc.motion(t)[0] for t in tr["t_s"][steps]]))
     return {"max_normal_error_m": float(e_x.max()), "max_motion_error_m": float(e_s.max()),
-            "max_error_m": float(np.hypot(e_x, e_s).max()), "max_force_n": f_max, "duration_s": sc.duration_s}
+            "max_error_m": float(np.hypot(e_x, e_s).max()), "max_force_n": max(0.0, float(tr["f_true_n"][steps].max())),
+            "duration_s": sc.duration_s}
 
 
 def arm_normal_mass_kg(env) -> float:
@@ -83,12 +111,9 @@ def static_press(k_e_n_per_m: float, contact: str = "spring", x_c_m: float = 0.4
            "force": {"kind": "constant", "f_d_n": 50}, "motion": {"length_m": 0.0, "start_s": 0.0, "end_s": 1.0,
                                                                   "z_start_m": z_m}}
     env = gym.make("FTI/ForceTracking-v0", scenario=cfg, inner_loop=inner_loop)
-    env.reset(seed=0)
-    action = np.array([(cfg["x_d_m"] - x_c_m) / env.unwrapped.x_dc_scale_m], np.float32)
-    for _ in range(n_steps):
-        _, _, term, trunc, info = env.step(action)
-        if term or trunc:
-            break
+    tr = run_episode(env, HoldXdc(cfg["x_d_m"] - x_c_m), seed=0)
+    info = {key: float(values[-1]) for key, values in tr.signals.items()}  # the last step's
+    term = tr.termination_reason is not None
     u = env.unwrapped
     m, d = u.model, u.data
     mujoco.mj_forward(m, d)

@@ -35,7 +35,8 @@ from scipy.linalg import expm
 
 from baselines.impedance_filter import ImpedanceFilter
 from baselines.pure_impedance import PureImpedance, PureImpedanceGains
-from fti.plant_checks import arm_normal_mass_kg, static_press
+from fti.plant_checks import SineXc, arm_normal_mass_kg, static_press
+from fti.rollout import run_episode
 from fti.studies.sampled_loop import paper_dt_s
 from fti.studies.sampled_stability import arm_scenario, classify_episode, run_controller_on_arm
 from fti_env.ideal_plant import IdealPlant
@@ -71,8 +72,11 @@ def stiffness_along_path(z_values_m=None, k_e_n_per_m: float = 1.0e4, inner_loop
 
 
 # ---------------------------------------------------------------------------- bandwidth
+FREE_SPACE_X_D_M = 0.40  # x_d of the free-space runs: x_c swings about it, the wall 5 cm beyond
+
+
 def _free_space_cfg(z_m: float, duration_s: float) -> dict:
-    return {"name": "inner-loop-free-space", "x_d_m": 0.40, "duration_s": duration_s,
+    return {"name": "inner-loop-free-space", "x_d_m": FREE_SPACE_X_D_M, "duration_s": duration_s,
             "wall": {"x_e_m": 0.45, "stiffness": {"kind": "constant", "k_e_n_per_m": 1e4}},
             "force": {"kind": "constant", "f_d_n": 50}, "initial": {"kind": "approach", "gap_m": 0.05},
             "motion": {"length_m": 0.0, "start_s": 0.0, "end_s": 1.0, "z_start_m": z_m}}
@@ -107,19 +111,11 @@ def free_space_frequency_response(z_m: float, freqs_hz=(1.0, 2.0, 5.0, 10.0, 15.
         duration = max(0.5, cycles / f_hz)
         env = _make_env(_free_space_cfg(positive("z_m", z_m), duration), inner_loop)
         try:
-            env.reset(seed=0)
             u = env.unwrapped
-            dt, n = u.dt, u.scenario.n_control_steps
             w = 2.0 * math.pi * f_hz
-            t, x = [], []
-            for k in range(n):
-                x_c = 0.40 + amplitude_m * math.sin(w * (k + 1) * dt)  # the command for step k -> k+1
-                _, _, term, trunc, info = env.step(np.array([(0.40 - x_c) / u.x_dc_scale_m], np.float32))
-                t.append(info["t_s"])
-                x.append(info["x_m"])
-                if term or trunc:
-                    break
-            t, x = np.array(t), np.array(x) - 0.40
+            tr = run_episode(env, SineXc(FREE_SPACE_X_D_M, amplitude_m, w), seed=0)
+            dt = u.dt
+            t, x = tr["t_s"][1:], tr["x_m"][1:] - FREE_SPACE_X_D_M  # the rows after each step
             sel = t >= duration - (cycles - 1) / f_hz
             basis = np.column_stack([np.sin(w * t[sel]), np.cos(w * t[sel]), np.ones(sel.sum())])
             s, c, _ = np.linalg.lstsq(basis, x[sel], rcond=None)[0]
@@ -252,7 +248,6 @@ def error_share(controllers=ERROR_SHARE_CONTROLLERS, scenarios=("paper/fig6", "p
     (x = x_c, the same controller and wall); RMS of their difference (the inner loop's part); and, on the
     arm, the mean of e_f and of k_e (x_c - x) in contact (the inner loop's static deflection)."""
     from baselines.registry import make_controller
-    from fti.rollout import run_episode
     from fti_env.scenario_catalog import load_scenario
 
     out = []
