@@ -271,8 +271,12 @@ class ForceTrackingVectorEnv(VectorEnv):
                 if mask.shape != (n,) or mask.dtype != np.bool_ or not mask.any():
                     raise ConfigError(f"options.reset_mask: expected a bool array of shape ({n},) with a True, "
                                       f"got {options['reset_mask']!r}")
-            if "scenario" in options:
-                self.sources = self._load_sources(options["scenario"])
+            if "scenario" in options:  # checked whole before any sub-env is touched
+                sources = self._load_sources(options["scenario"])
+                for i, src in enumerate(sources):
+                    self._check(src.sample(np.random.default_rng(0)) if isinstance(src, ScenarioFamily) else src,
+                                f"options.scenario[{i}]", (self.control_hz, self.physics_hz))
+                self.sources = sources
         ids = np.flatnonzero(mask)
         self._reset_ids(ids, [seeds[i] for i in ids])
         self._autoreset[ids] = False

@@ -155,3 +155,7 @@ def test_bad_input_is_rejected_before_any_work():
         venv.reset(seed=[1, 2, 3])
     with pytest.raises(ConfigError, match="options"):
         venv.reset(options={"scenaro": "paper/fig6"})
+    before = venv.sources
+    with pytest.raises(ConfigError, match="one rate"):
+        venv.reset(options={"scenario": {**FLAT_NOISY, "control_hz": 250}})
+    assert venv.sources is before  # nothing half-changed
