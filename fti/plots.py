@@ -13,8 +13,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
-def _save(fig, path: str | Path) -> Path:
-    fig.tight_layout()
+def save_figure(fig, path: str | Path) -> Path:
+    """Write ``fig`` as a PNG at 110 dpi (making the folder) and close it; the one figure writer of fti.
+
+    A figure without a layout engine (pyplot's default) is laid out with ``tight_layout`` first; one made
+    with its own (``layout="constrained"``, as the studies' figures) keeps it."""
+    if fig.get_layout_engine() is None:
+        fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
@@ -58,7 +63,7 @@ def plot_episode(traces: dict, path: str | Path, title: str = "") -> Path:
         ax_e.set_yscale("symlog", linthresh=0.1)
         ax_k.legend(fontsize=7)
     fig.suptitle(title or first.scenario)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 CHART_METRICS = ("force_rmse", "tracking_error", "peak_force", "settling_time")
@@ -115,7 +120,7 @@ def plot_metric_chart(results: list[dict], path: str | Path, title: str = "") ->
         ax.grid(axis="x", alpha=0.3)
     axes[0].set_yticks(y, names)
     fig.suptitle(title)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_results(result_paths: list[str | Path], out: Path, max_scenarios: int = 12) -> list[Path]:

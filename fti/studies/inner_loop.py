@@ -37,12 +37,12 @@ from baselines.impedance_filter import ImpedanceFilter
 from baselines.pure_impedance import PureImpedance, PureImpedanceGains
 from fti.plant_checks import SineXc, arm_normal_mass_kg, static_press
 from fti.rollout import run_episode
+from fti.studies import FIGURE_DIR, new_figure
 from fti.studies.sampled_loop import paper_dt_s
 from fti.studies.sampled_stability import arm_scenario, classify_episode, run_controller_on_arm
 from fti_env.ideal_plant import IdealPlant
 from fti_env.validation import ConfigError, positive
 
-FIGURE_DIR = Path("docs") / "figures"  # under the working directory (the checkout's docs when run from its root)
 PATH_Z_M = (0.3, 0.7)  # the paper's path: z from z_start = 0.3 m, 0.4 m up the wall (configs/scenarios/paper)
 ERROR_SHARE_CONTROLLERS = ("pure_impedance:paper", "lee_buss:paper_sampled", "lee_buss:tuned", "admittance_pi:tuned",
                            "seraji_colbaugh:tuned", "jung_hsia_bonitz:tuned", "duan_variable_damping:tuned")
@@ -276,17 +276,10 @@ def error_share(controllers=ERROR_SHARE_CONTROLLERS, scenarios=("paper/fig6", "p
 
 
 # ---------------------------------------------------------------------------- figures and report
-def _figure(size):
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=size, layout="constrained")
-    FigureCanvasAgg(fig)
-    return fig
-
-
 def plot_stiffness_and_bandwidth(stiff: list[dict], resp: list[dict], path) -> Path:
-    fig = _figure((12.0, 4.6))
+    from fti.plots import save_figure
+
+    fig = new_figure((12.0, 4.6))
     ax1, ax2, ax3 = (fig.add_subplot(1, 3, i) for i in (1, 2, 3))
     z = [r["z_m"] for r in stiff]
     ax1.plot(z, [r["predicted_n_per_m"] for r in stiff], "k-", label="Lambda K_x K_v (analytic)")
@@ -317,14 +310,13 @@ def plot_stiffness_and_bandwidth(stiff: list[dict], resp: list[dict], path) -> P
     ax2.set(ylabel="|x / x_c|", title="free-space response along the wall normal")
     ax3.set(ylabel="phase [deg]", title="phase")
     ax2.legend(fontsize=7)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    return path
+    return save_figure(fig, path)
 
 
 def plot_chatter_and_share(onset: list[dict], share: list[dict], path) -> Path:
-    fig = _figure((12.0, 4.8))
+    from fti.plots import save_figure
+
+    fig = new_figure((12.0, 4.8))
     ax1, ax2 = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
     k = [r["k_e_n_per_m"] for r in onset]
     ax1.plot(k, [r["rho_ideal"] for r in onset], "k-", label="ideal plant (x = x_c)")
@@ -352,10 +344,7 @@ def plot_chatter_and_share(onset: list[dict], share: list[dict], path) -> Path:
     ax2.set(xlabel="force [N], median over paper/fig6, fig8, fig9, fig11 (t >= 0.5 s)",
             title="where each controller's force error comes from")
     ax2.legend(fontsize=7)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    return path
+    return save_figure(fig, path)
 
 
 def main(argv=None) -> dict:

@@ -17,10 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
+from fti.studies import FIGURE_DIR, new_figure
 from fti.studies.continuous_solver import ContinuousResult, simulate
 from fti.studies.paper_case import PAPER_CASES, expected_steady_state, paper_case
 
-FIGURE_DIR = Path("docs") / "figures"  # under the working directory (the checkout's docs when run from its root)
 
 
 def rise_time_s(result: ContinuousResult, fraction: float = 1.0 - math.exp(-1.0)) -> float:
@@ -71,13 +71,11 @@ def summarize(result: ContinuousResult) -> dict[str, float | str]:
 def plot_case(result: ContinuousResult, path) -> Path:
     """The paper's layout: position tracking (x_d, x_c, x, x_e) left, contact force (f, f_d)
     right, and the target stiffness k(t) (symlog) below. Written with matplotlib's Agg canvas."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+    from fti.plots import save_figure
 
     c = result.case
     t = result.t_s
-    fig = Figure(figsize=(11.0, 6.0), layout="constrained")
-    FigureCanvasAgg(fig)
+    fig = new_figure((11.0, 6.0))
     gs = fig.add_gridspec(2, 2, height_ratios=[3.0, 1.2])
     ax_x, ax_f, ax_k = fig.add_subplot(gs[0, 0]), fig.add_subplot(gs[0, 1]), fig.add_subplot(gs[1, :])
     ax_x.plot(t, result.x_d_m, "k--", lw=1.0, label="$x_d$")
@@ -122,10 +120,7 @@ def plot_case(result: ContinuousResult, path) -> Path:
                ", ".join("%g" % s for s in sw) + " s")
     fig.suptitle(f"{c.name} ({c.law}, continuous time, ideal inner loop): x_d = {c.x_d_m:g} m, {k_e_txt}, "
                  f"{c.profile.kind} wall; {gains}", fontsize=9)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    return path
+    return save_figure(fig, path)
 
 
 def reproduce_all(out_dir=FIGURE_DIR) -> dict[str, dict]:

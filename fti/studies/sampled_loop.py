@@ -93,6 +93,7 @@ from scipy.optimize import brentq
 
 from baselines.impedance_filter import DISCRETIZATIONS, ImpedanceFilter
 from baselines.lee_buss import LeeBuss, LeeBussGains
+from fti.studies import new_figure
 from fti_env.ideal_plant import IdealPlant
 from fti_env.observation import IDX
 from fti_env.validation import ConfigError, choice, non_negative, positive
@@ -301,8 +302,7 @@ def limits_table(b_values=(1e2, 1e3, 1e4, 3e4), k_e_n_per_m: float = 1.0e4, rate
 def plot_limit_ratio(path, x_range=(1.0e-2, 1.0e3), m_kg: float = 1.0, dt_s: float | None = None) -> Path:
     """R(beta T) = K_max/(2b/T) with its two bounds, the bisection on the loop's matrix as markers,
     and a top axis in b (N s/m) for m and the paper's period."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+    from fti.plots import save_figure
 
     t = paper_dt_s() if dt_s is None else positive("dt_s", dt_s)
     m = positive("m_kg", m_kg)
@@ -315,8 +315,7 @@ def plot_limit_ratio(path, x_range=(1.0e-2, 1.0e3), m_kg: float = 1.0, dt_s: flo
     x_mark = np.geomspace(x_range[0], 300.0, 25)
     r_mark = [(1.0 + max_stable_k0kf(xi * m / t, k_e, t, "zoh", m_kg=m)) * k_e * t / (2.0 * xi * m / t)
               for xi in x_mark]
-    fig = Figure(figsize=(7.5, 4.6), layout="constrained")
-    FigureCanvasAgg(fig)
+    fig = new_figure((7.5, 4.6))
     ax = fig.add_subplot(1, 1, 1)
     ax.plot(x, r_det, color="C0", lw=0.9, ls="--", label="complex pair on the unit circle (det = 1)")
     ax.plot(x, r_flip, color="C1", lw=0.9, ls="--", label="real pole through -1")
@@ -336,7 +335,4 @@ def plot_limit_ratio(path, x_range=(1.0e-2, 1.0e3), m_kg: float = 1.0, dt_s: flo
     sec.set_xlabel(f"b [N s/m] at m = {m:g} kg, T = {t * 1e3:g} ms")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, loc="upper right")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    return path
+    return save_figure(fig, path)

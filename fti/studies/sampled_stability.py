@@ -27,12 +27,12 @@ import numpy as np
 
 from baselines.lee_buss import LeeBuss, LeeBussGains, paper_wall_k_e_n_per_m, sampled_equivalent_gains
 from fti.plant_checks import arm_normal_mass_kg
+from fti.studies import FIGURE_DIR, new_figure
 from fti.studies.inner_loop_model import inner_loop_max_stable_k0kf, inner_loop_spectral_radius
 from fti.studies.sampled_loop import (_gains, k0kf_limit_formula, limits_table, max_stable_k0kf, paper_dt_s,
                                       plot_limit_ratio, spectral_radius, steps_to_exceed, zoh_limit_ratio_peak)
 from fti_env.validation import positive
 
-FIGURE_DIR = Path("docs") / "figures"  # under the working directory (the checkout's docs when run from its root)
 K_V_VALUES_S = (0.0, 1.0e-4, 1.0e-3, 1.0e-2, 0.1)
 OSCILLATION_RMS_N = 1.0  # RMS step-to-step force change over the last quarter above this: "oscillating"
 
@@ -176,13 +176,11 @@ def plot_stability_sweep(records: list[dict], path, b_n_s_per_m: float, k_e_rang
                          m_kg: float = 1.0, lambda_kg: float | None = None) -> Path:
     """k_e (log) against k0 k_f (log): the ideal-plant boundary for 500 Hz and 1 kHz, the
     inner-loop model's boundary, and the arm's outcomes, one panel per control rate."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+    from fti.plots import save_figure
 
     rates = sorted({r["control_hz"] for r in records})
     k_grid = np.logspace(math.log10(k_e_range[0]), math.log10(k_e_range[1]), 40)
-    fig = Figure(figsize=(6.0 * len(rates), 5.0), layout="constrained")
-    FigureCanvasAgg(fig)
+    fig = new_figure((6.0 * len(rates), 5.0))
     axes = [fig.add_subplot(1, len(rates), i + 1) for i in range(len(rates))]
     lam = lambda_kg if lambda_kg is not None else next((r["lambda_kg"] for r in records if r.get("lambda_kg")), None)
     style = {"stable": ("o", "C2"), "oscillating": ("^", "C1"), "diverged": ("x", "C3")}
@@ -210,10 +208,7 @@ def plot_stability_sweep(records: list[dict], path, b_n_s_per_m: float, k_e_rang
         ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3)
     fig.suptitle("Sampled Lee & Buss loop: stable below the lines (analytic), arm episodes of 2 s (markers)",
                  fontsize=10)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    return path
+    return save_figure(fig, path)
 
 
 def main(argv=None) -> dict:
