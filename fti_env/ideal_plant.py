@@ -5,6 +5,7 @@ the wall is the paper's spring, f = k_e(t) max(0, x - x_e). ``step(action)``
 takes the same action as ``FTI/ForceTracking-v0`` and returns an observation in
 the same layout (:mod:`fti_env.observation`), so any controller can be run on
 both: this plant isolates the force law and its sampling from arm dynamics.
+``control_hz`` defaults to a scenario's (:attr:`fti_env.scenario.Scenario.control_hz`).
 """
 
 from __future__ import annotations
@@ -15,12 +16,13 @@ import numpy as np
 
 from fti_env import observation as obs_layout
 from fti_env.force_sensor import lowpass_alpha
+from fti_env.scenario import Scenario
 from fti_env.validation import as_float, positive
 
 
 class IdealPlant:
     def __init__(self, k_e_n_per_m: float | Callable[[float], float], f_d_n: float | Callable[[float], float],
-                 x_d_m: float, x_e_m: float = 0.4, control_hz: float = 500.0, x_dc_scale_m: float = 0.2,
+                 x_d_m: float, x_e_m: float = 0.4, control_hz: float = Scenario.control_hz, x_dc_scale_m: float = 0.2,
                  de_f_cutoff_hz: float = 50.0, x0_m: float | None = None):
         self.k_e = k_e_n_per_m if callable(k_e_n_per_m) else (lambda t, k=positive("k_e_n_per_m", k_e_n_per_m): k)
         self.f_d = f_d_n if callable(f_d_n) else (lambda t, f=positive("f_d_n", f_d_n): f)
