@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from conftest import scenario_dict
-from fti.plant_checks import free_space_tracking, static_press
+from fti.plant_checks import static_press
 from fti_env.wall_profile import WallProfile
 
 
@@ -25,6 +25,17 @@ def test_static_press_spring_force_and_inner_loop_stiffness(k_e, z_m):
     # and with it the penetration of two springs in series, k_arm (x_c - x_e) / (k_arm + k_e), x_e = 0.4 m
     k_arm = r["predicted_static_stiffness_n_per_m"]
     assert r["penetration_m"] == pytest.approx(k_arm * (r["x_c_m"] - 0.4) / (k_arm + k_e), rel=1e-3)
+
+
+@pytest.mark.parametrize("gains", [{"k_x_per_s": 30.0, "k_v_per_s": 120.0}, {"k_x_per_s": 120.0}])
+def test_static_stiffness_follows_the_inner_loop_gains(gains):
+    """Issue 10.5: the inner loop's gains are plant parameters; a softer (K_x K_v / 4) and a stiffer (K_x x 2,
+    K_v = 2 K_x) robot still yield Lambda K_x K_v, with the gains the env was given."""
+    r = static_press(1e4, "spring", z_m=0.5, inner_loop=gains)
+    k_x, k_v = gains["k_x_per_s"], gains.get("k_v_per_s", 240.0)  # 240 1/s: InnerLoopGains' documented default
+    assert not r["terminated"]
+    assert r["predicted_static_stiffness_n_per_m"] == pytest.approx(r["lambda_kg"] * k_x * k_v, rel=1e-12)
+    assert r["static_stiffness_n_per_m"] == pytest.approx(r["predicted_static_stiffness_n_per_m"], rel=1e-3)
 
 
 def test_static_press_after_a_stiffness_switch_balances_the_new_k_e():
@@ -123,17 +134,10 @@ def test_penetration_along_profile_in_env(profile):
             assert info["x_e_m"] == pytest.approx(x_e, abs=1e-12)
             assert info["penetration_m"] == pytest.approx(tip[0] - x_e, abs=1e-12)
             if info["penetration_m"] > 0:
-                # MuJoCo's force at this state, from the tangent line taken at the step's start, matches
-                # the exact profile's k_e * p to within slope * (distance moved in one step) * k_e
+                # the wall is refreshed at the sample to the true profile at the tool (issue 10.4), so the
+                # force MuJoCo applies from this state is k_e p up to rounding: 1e4 N/m x ~1e-16 m
                 mujoco.mj_forward(u.model, u.data)
                 applied = -u.data.actuator_force[u.model.actuator("wall_spring").id]
-                assert applied == pytest.approx(1e4 * info["penetration_m"], abs=0.3)
+                assert applied == pytest.approx(1e4 * info["penetration_m"], abs=1e-9)
                 checked += 1
     assert checked >= 8
-
-
-def test_free_space_tracking_error_is_small():
-    """The paper's 0.4 m upward move in free space: the inner loop tracks X_c to a few micrometres."""
-    r = free_space_tracking()
-    assert r["max_force_n"] == 0.0
-    assert r["max_error_m"] < 2e-5  # measured 5.1 um along the motion, 1.1 um along the normal

@@ -231,35 +231,3 @@ def test_inner_loop_must_be_stable_at_the_control_rate(fig6_dict):
     with pytest.raises(ValueError, match=r"inner_loop: k_x_per_s = 60 and k_v_per_s = 900 1/s at the control "
                                          r"period 0\.01 s give .* spectral radius .* not below the bound 1"):
         env.reset(seed=0)
-
-
-def _static_press(fig6_dict, gains):
-    """Hold x_c = x_d = 0.41 m against a flat 1e4 N/m wall at x_e = 0.4 with no motion; return
-    (measured f / (x_c - x), the stiffness derived independently from MuJoCo's J and M)."""
-    import mujoco
-
-    cfg = {**fig6_dict, "x_d_m": 0.41, "duration_s": 2.0,
-           "wall": {"x_e_m": 0.4, "stiffness": {"kind": "constant", "k_e_n_per_m": 1e4}},
-           "motion": {"length_m": 0.0, "start_s": 0.5, "end_s": 1.5, "z_start_m": 0.5}}
-    env = gym.make("FTI/ForceTracking-v0", scenario=cfg, inner_loop=gains).unwrapped
-    env.reset(seed=0)
-    for _ in range(999):
-        *_, info = env.step(np.array([0.0], np.float32))
-    measured = info["f_true_n"] / (info["x_c_m"] - info["x_m"])
-    # Derivation (see fti_env.arm): at rest, M K_v qd_cmd = J^T W and J qd_cmd = K_x e, so
-    # e_x = (J M^-1 J^T)_xx f / (K_x K_v): the stiffness is K_x K_v / (j_x M^-1 j_x^T).
-    m, d = env.model, env.data
-    jac = np.zeros((6, m.nv))
-    mujoco.mj_jacSite(m, d, jac[:3], jac[3:], m.site("tool_tip").id)
-    m_inv_jt = np.zeros((m.nv, 1))
-    mujoco.mj_solveM(m, d, m_inv_jt.T, jac[:1].copy())
-    g = env.inner.gains
-    return measured, g.k_x_per_s * g.k_v_per_s / float(jac[0] @ m_inv_jt[:, 0])
-
-
-@pytest.mark.parametrize("gains", [None, {"k_x_per_s": 30.0, "k_v_per_s": 120.0}, {"k_x_per_s": 120.0}])
-def test_static_stiffness_of_the_inner_loop_against_its_gains(fig6_dict, gains):
-    measured, derived = _static_press(fig6_dict, gains)
-    assert measured == pytest.approx(derived, rel=2e-3)
-    if gains is None:
-        assert 6e4 < measured < 9e4  # the documented 6.9e4 .. 8.1e4 N/m over the lower path

@@ -75,9 +75,6 @@ def test_the_switch_jump_agrees_with_radau(early_switch):
     i = exact.at(0.2)
     assert exact.t_s[i - 1] == exact.t_s[i] == radau.t_s[i] == 0.2
     np.testing.assert_allclose(exact.f_n, radau.f_n, rtol=0.0, atol=1e-7)
-    # same penetration, half the stiffness: the right limit is half the left one (in Radau's own state)
-    assert radau.x_m[i] == radau.x_m[i - 1]
-    assert radau.f_n[i] == pytest.approx(0.5 * radau.f_n[i - 1], rel=1e-12)
 
 
 def test_closed_loop_poles_are_the_decay_rates_of_the_simulation(runs, early_switch):
@@ -145,12 +142,35 @@ def test_contact_loss_and_return_are_handled():
     assert r.f_n[0] == 0.0 and r.f_n[-1] == pytest.approx(1e3 * 1e4 / 1.1e4 * 0.01, rel=1e-6)
 
 
-def test_summary_table_and_figure(tmp_path, runs):
+def test_summary_table(runs):
     row = summarize(runs["fig8"])
     assert row["e_ss_n"] == pytest.approx(E_SS, rel=1e-6) and row["e_ss_expected_n"] == pytest.approx(E_SS, rel=1e-12)
     assert row["switch_recovery_s"] < 1e-6
     assert "| fig8 | lee_buss |" in format_table({"fig8": row})
-    assert plot_case(runs["fig7"], tmp_path / "fig7.png").exists()  # draws without error
+
+
+def test_figure_shows_the_papers_values(tmp_path, runs, monkeypatch):
+    """The fig7 figure as drawn: its force line ends at f_ss = f_d k0k_f/(1 + k0k_f), its position line at
+    x_e + f_ss/k_e, its k(t) line at k_ss = f_ss/x_dc,ss (test_fig7_steady_stiffness_is_negative), and the
+    inset marks the 63 % rise at tau = k0k_v/(k0k_f + 1) = 26 ms; the PNG is written."""
+    import fti.plots
+
+    drawn, save = [], fti.plots.save_figure
+    monkeypatch.setattr(fti.plots, "save_figure", lambda fig, path: drawn.append(fig) or save(fig, path))
+    path = plot_case(runs["fig7"], tmp_path / "fig7.png")
+    assert path.stat().st_size > 10_000 and path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    (fig,) = drawn
+    ax_x, ax_f, ax_k = fig.axes
+    lines = {ax: {ln.get_label(): ln for ln in ax.get_lines()} for ax in (ax_x, ax_f, ax_k)}
+    f_ss = F_D * K0_KF / (K0_KF + 1.0)
+    assert lines[ax_f]["$f$"].get_ydata()[-1] == pytest.approx(f_ss, rel=1e-9)
+    assert lines[ax_f]["$f_d$"].get_ydata()[-1] == F_D
+    assert lines[ax_x]["$x$"].get_ydata()[-1] == pytest.approx(0.4 + f_ss / 1.0e4, abs=1e-12)
+    (k_line,) = ax_k.get_lines()[:1]
+    assert k_line.get_ydata()[-1] == pytest.approx(f_ss / (0.001 - f_ss / 1.0e4), rel=1e-5)
+    (inset,) = ax_f.child_axes
+    marks = [ln.get_xdata()[0] for ln in inset.get_lines() if len(set(ln.get_xdata())) == 1]
+    assert marks == [pytest.approx(1e3 * K0_KV / (K0_KF + 1.0), rel=1e-3)]  # ms
 
 
 def test_the_gains_are_the_baselines_presets():

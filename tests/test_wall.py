@@ -169,13 +169,13 @@ def _moving_press(profile, stiffness):
                          motion={"length_m": 0.4, "start_s": 0.5, "end_s": 5.5, "z_start_m": 0.3})
 
 
-@pytest.mark.parametrize("case", ["switch", "indent_edges"])
+@pytest.mark.parametrize("case", ["switch", "switch_on_sample", "indent_edges"])
 def test_applied_force_follows_the_true_wall_every_substep_and_is_the_reported_one(monkeypatch, case):
     """Issue 10.4: the wall force MuJoCo applies in every substep is k_e(t) max(0, x - x_e(s)) of the
     true schedule and profile at that substep's start (written out here independently of the code),
     and the force the env reports at a sample is the one applied from that instant."""
-    if case == "switch":  # a switch between two samples and between two substeps
-        t_sw = 3.00025
+    if case.startswith("switch"):  # between two samples and two substeps; or exactly on sample 1500
+        t_sw = 3.00025 if case == "switch" else 3.0
         stiffness = {"kind": "piecewise", "k_e_n_per_m": [2e4, 1e4], "switch_times_s": [t_sw]}
         profile = {"kind": "flat"}
 
@@ -209,6 +209,13 @@ def test_applied_force_follows_the_true_wall_every_substep_and_is_the_reported_o
         i = int(np.searchsorted(rows[:, 0], t_sw))
         assert rows[i, 0] > t_sw > rows[i - 1, 0]
         assert rows[i - 1, 3] > 1.8 * rows[i, 3]
+    if case == "switch_on_sample":  # the substep starting at the switch applies the new k_e, and so does the
+        n = round(t_sw / 0.0005)  # force reported at that sample (the old one belongs to the sample before)
+        i = int(np.argmin(np.abs(rows[:, 0] - t_sw)))
+        assert rows[i, 0] == pytest.approx(t_sw, abs=1e-9) and n in reported and n - 4 in reported
+        assert rows[i - 1, 3] > 1.8 * rows[i, 3]
+        assert reported[n] == pytest.approx(rows[i, 3], abs=1e-9)
+        assert reported[n - 4] > 1.8 * reported[n]
 
 
 @pytest.mark.parametrize("cfg, match", [
