@@ -382,7 +382,8 @@ def main(argv=None) -> dict:
           "| spectral radius, inner-loop model |")
     print("|---|---|---|---|---|")
     for r in onset:
-        print(f"| {r['k_e_n_per_m']:.3g} | {r['outcome']} {r['reason'] or ''} | {r['tail_rms_step_n']:.3g} "
+        outcome = " ".join(filter(None, (r["outcome"], r["reason"])))  # the termination reason, if any
+        print(f"| {r['k_e_n_per_m']:.3g} | {outcome} | {r['tail_rms_step_n']:.3g} "
               f"| {r['rho_ideal']:.4f} | {r['rho_inner']:.4f} |")
     share = error_share(inner_loop=il)
     print("\nForce error on the arm and on the ideal plant (t >= 0.5 s; means: in contact, on the arm):")
