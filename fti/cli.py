@@ -98,7 +98,10 @@ def cmd_eval(args) -> int:
     workers = cli_args.workers("--workers", args.workers)
     if args.scenario:
         cli_args.distinct_paths("--scenario", args.scenario)
-    specs = [f"policy:{p}" for p in args.policy] if args.policy else ([args.controller] if args.controller else [])
+    if args.no_normalize and not args.policy:
+        raise ConfigError("--no-normalize: applies to learned policies; give them with --policy")
+    prefix = "policy_raw" if args.no_normalize else "policy"
+    specs = [f"{prefix}:{p}" for p in args.policy] if args.policy else ([args.controller] if args.controller else [])
     if not specs:
         raise ConfigError("give a controller (e.g. lee_buss:tuned) or --policy ppo")
     if len(specs) > 1 and not args.method:
@@ -277,6 +280,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--policy", nargs="+", help="a learned policy: ppo, sac (shipped), or a policy .zip; several "
                    ".zip files = the training runs of one method (with --method)")
     s.add_argument("--method", help="the name of a method evaluated as all its training runs (--policy A B ...)")
+    s.add_argument("--no-normalize", action="store_true",
+                   help="run the --policy models without VecNormalize statistics (models trained without them)")
     s.add_argument("--suite", help="paper [default], dev, test, or a suite YAML path")
     s.add_argument("--scenario", nargs="+", help="scenario YAML files (instead of --suite)")
     s.add_argument("--seeds", type=int, nargs="+", help="env seeds (default: the suite's)")

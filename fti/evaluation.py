@@ -59,15 +59,21 @@ RESULTS_FORMAT = 2
 _ENV = None
 
 
+#: spec prefix of a learned policy -> whether its VecNormalize statistics are applied
+POLICY_PREFIXES = {"policy": True, "policy_raw": False}
+
+
 def resolve_controller(spec: str):
-    """A fresh controller from a name: ``lee_buss:tuned``, or ``policy:<name or path>`` for a learned one.
+    """A fresh controller from a name: ``lee_buss:tuned``; ``policy:<name, run dir or .zip>`` for a learned
+    one, ``policy_raw:<...>`` for one run without VecNormalize statistics (a model trained without them).
 
     Imported lazily: fti_env does not depend on baselines or agents at import time.
     """
-    if spec.startswith("policy:"):
+    prefix, _, name = spec.partition(":")
+    if prefix in POLICY_PREFIXES:
         from agents.policy_controller import load_policy_controller
 
-        return load_policy_controller(spec[len("policy:"):])
+        return load_policy_controller(name, normalize=POLICY_PREFIXES[prefix])
     from baselines.registry import make_controller
 
     return make_controller(spec)
@@ -75,11 +81,12 @@ def resolve_controller(spec: str):
 
 def controller_kind(spec: str) -> str:
     """``pretrained`` for a shipped policy (``policy:ppo``), ``policy`` for a policy file, else ``controller``."""
-    if not spec.startswith("policy:"):
+    prefix, _, name = spec.partition(":")
+    if prefix not in POLICY_PREFIXES:
         return "controller"
     from agents.policy_controller import ALGOS
 
-    return "pretrained" if spec[len("policy:"):] in ALGOS else "policy"
+    return "pretrained" if name in ALGOS else "policy"
 
 
 def shared_env():

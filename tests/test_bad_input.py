@@ -146,6 +146,7 @@ def _results_file(tmp_path, name, **changes):
     (["eval", "lee_buss:tuned", "--method", "m"], "--method: labels a method of several training runs"),
     (["eval", "--policy", "a.zip", "b.zip"], "--method: several policies"),
     (["eval"], "give a controller"),
+    (["eval", "lee_buss:tuned", "--no-normalize"], "--no-normalize: applies to learned policies"),
     (["eval", "pure_impedance:paper", "--scenario", "random/train"], "are scenario families"),
 ])
 def test_bad_eval_arguments_exit_2_with_one_line(argv, match, capsys):
