@@ -304,3 +304,16 @@ def test_rl_zoo_trains_on_the_shipped_config_and_its_log_dir_evaluates(tmp_path)
     (log_dir / "FTI-GainTuning-v0" / "vecnormalize.pkl").unlink()
     with pytest.raises(ConfigError, match="no VecNormalize statistics"):
         load_policy_controller(str(log_dir))
+
+
+def test_track_without_wandb_is_a_clear_error_before_any_work(tmp_path):
+    import importlib.util
+
+    from agents.train import train
+
+    if importlib.util.find_spec("wandb") is not None:
+        pytest.skip("wandb is installed: --track would start a real run")
+    run = tmp_path / "run"
+    with pytest.raises(ConfigError, match="--track: needs Weights & Biases"):
+        train("ppo", _tiny_config(tmp_path), None, seed=0, run_dir=run, progress=False, track=True)
+    assert not run.exists()  # refused before the run dir was written
