@@ -118,13 +118,33 @@ def cmd_eval(args) -> int:
                       seeds=tuple(seeds or [0]))
     else:
         suite = load_suite(args.suite or "paper")
+    controller = specs if len(specs) > 1 else specs[0]
+    if args.shard is not None or args.jsonl is not None:  # one shard into its JSONL (fti.sweep), no results
+        from fti.evaluation import plan_jobs
+        from fti.sweep import parse_shard, run_shard
+
+        if args.shard is None or args.jsonl is None or args.merge:
+            raise ConfigError("--shard i/n and --jsonl PATH go together (and without --merge)")
+        parse_shard(args.shard)
+        jobs = plan_jobs(controller, suite, seeds, args.method)[3]
+        n = run_shard(jobs, args.jsonl, args.shard, executor=args.executor, workers=workers,
+                      traces=not args.no_traces, progress=not args.quiet)
+        print(f"shard {args.shard}: {n} episodes run now, all in {args.jsonl}")
+        return 0
+    if args.executor != "local":
+        raise ConfigError("--executor: runs shards (--shard i/n --jsonl PATH); merge them with --merge")
+    runner = None
+    if args.merge:
+        from fti.sweep import merged_runner
+
+        runner = merged_runner(args.merge)
     out = Path(args.out or f"runs/results/{_slug(args.method or specs[0])}__{_slug(suite.name)}.json")
     cli_args.output_file("--out", out, suffix=".json",
                          companions=[sidecar(out, "traces.npz"), sidecar(out, "episodes.csv")])
-    results, traces = evaluate(specs if len(specs) > 1 else specs[0], suite, seeds=seeds,
+    results, traces = evaluate(controller, suite, seeds=seeds,
                                workers=workers, progress=not args.quiet, label=args.method,
-                               backend=args.backend)
-    write_results(results, traces, out)
+                               backend=args.backend, runner=runner)
+    write_results(results, None if args.no_traces else traces, out)
     print(markdown_table([results]))
     print(f"wrote {out}")
     return 0
@@ -288,6 +308,11 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--workers", type=int, default=1, help="episodes in parallel (local process pool)")
     s.add_argument("--backend", default="pool", help="pool: episode by episode (--workers processes); "
                    "batched: many episodes at once on the batched plant (same results)")
+    s.add_argument("--shard", help="i/n: run only jobs j with j %% n == i, into --jsonl (resumable; fti.sweep)")
+    s.add_argument("--jsonl", help="the shard's per-episode JSON lines (appended as episodes finish)")
+    s.add_argument("--executor", default="local", help="local or ray (RAY_ADDRESS, else a local Ray) for --shard")
+    s.add_argument("--merge", nargs="+", metavar="JSONL", help="score finished shards' JSONL files into --out")
+    s.add_argument("--no-traces", action="store_true", help="keep no per-episode traces (no .traces NPZ)")
     s.add_argument("--out", help="results JSON path (default runs/results/<controller>__<suite>.json)")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_eval)

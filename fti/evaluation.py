@@ -231,12 +231,9 @@ def summarize(episodes: list[dict], runs: list[str]) -> dict:
     return {"score": score, "metrics": metric_summary(episodes), "runs": per_run, "run_spread": spread}
 
 
-def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] | None = None, workers: int = 1,
-             progress: bool = True, label: str | None = None, backend: str = "pool") -> tuple[dict, list[dict]]:
-    """Run and score the plan for every run in ``controller_specs``; returns (results dict, traces per episode).
-
-    ``label`` names a method of several runs (required then); one spec is its own label.
-    """
+def plan_jobs(controller_specs: str | list[str], suite: Suite, seeds: list[int] | None = None,
+              label: str | None = None) -> tuple[list[str], list[int], list, list]:
+    """(runs, seeds, plan, jobs) of an evaluation, checked: every run plays the whole plan, in job order."""
     runs = [controller_specs] if isinstance(controller_specs, str) else list(controller_specs)
     if not runs:
         raise ValueError("evaluate: no controller given")
@@ -249,13 +246,30 @@ def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] |
     seeds = list(suite.seeds if seeds is None else seeds)
     plan = episode_plan(suite, seeds)
     jobs = [(spec, sc.to_config(), seed) for spec in runs for sc, seed in plan]
+    return runs, seeds, plan, jobs
+
+
+def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] | None = None, workers: int = 1,
+             progress: bool = True, label: str | None = None, backend: str = "pool",
+             runner=None) -> tuple[dict, list[dict] | None]:
+    """Run and score the plan for every run in ``controller_specs``; returns (results dict, traces per episode).
+
+    ``label`` names a method of several runs (required then); one spec is its own label. ``runner``
+    replaces :func:`run_jobs` (same arguments, one record per job in job order), e.g.
+    :func:`fti.sweep.merged_runner` to score shards run elsewhere; traces are ``None`` when a
+    record has none.
+    """
+    runs, seeds, plan, jobs = plan_jobs(controller_specs, suite, seeds, label)
     workers = max(1, min(workers, len(jobs)))  # a process per job at most (the rest would idle)
     t0 = time.perf_counter()
     name = label or runs[0]
-    episodes = run_jobs(jobs, workers=workers, progress=progress, desc=f"{name} on {suite.name}", backend=backend)
+    episodes = (runner or run_jobs)(jobs, workers=workers, progress=progress, desc=f"{name} on {suite.name}",
+                                    backend=backend)
     for i, ep in enumerate(episodes):
         ep["run"] = i // len(plan)
     traces = [ep.pop("trace") for ep in episodes]
+    if any(t is None for t in traces):
+        traces = None
     kinds = {controller_kind(s) for s in runs}
     results = {
         "format": RESULTS_FORMAT,

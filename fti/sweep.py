@@ -1,0 +1,200 @@
+"""Sweeps beyond one process: an evaluation's episodes in shards, each written as JSON lines as its
+episodes finish, on this machine or on a Ray cluster, merged into the results an unsharded run gives.
+
+    fti eval lee_buss:tuned --suite dev --shard 0/4 --jsonl runs/dev.0.jsonl [--executor ray] [--no-traces]
+    ... (shards 1/4, 2/4, 3/4, anywhere) ...
+    fti eval lee_buss:tuned --suite dev --merge runs/dev.*.jsonl --out runs/results/dev.json
+
+A shard takes the jobs ``j`` of the plan (:func:`fti.evaluation.evaluate`'s job order) with
+``j % n == i``. Each finished episode appends one line ``{"job": j, "key": [controller, scenario,
+seed], "record": ...}`` to the shard's JSONL (flushed and fsynced) and, unless ``--no-traces``,
+its trace to ``<jsonl>.traces/<j>.npz``; so an interrupted shard, run again with the same
+arguments, skips what it finished (a torn last line is dropped) and runs the rest. The merge
+checks that every job of the plan is there exactly once with its key, and builds the results
+with :func:`fti.evaluation.evaluate` itself, so they equal an unsharded run's but for the wall
+time, the date and the worker count (``tests/test_sweep.py``).
+
+``--executor ray`` runs the shard's episodes as Ray tasks (the optional extra ``pip install
+"fti[ray]"``): on the cluster named by ``RAY_ADDRESS`` (``ray start --head`` on the head node,
+``ray start --address=<head>:6379`` on the others), else on a local Ray instance with
+``--workers`` CPUs. An address that does not answer is an error before any episode runs.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+
+from fti_env.validation import ConfigError, choice
+
+EXECUTORS = ("local", "ray")
+
+
+def parse_shard(spec) -> tuple[int, int]:
+    """``"i/n"`` -> (i, n) with 0 <= i < n."""
+    try:
+        i_s, n_s = str(spec).split("/")
+        i, n = int(i_s), int(n_s)
+    except ValueError:
+        raise ConfigError(f"--shard: expected i/n (e.g. 0/4), got {spec!r}") from None
+    if n < 1 or not 0 <= i < n:
+        raise ConfigError(f"--shard: i/n needs n >= 1 and 0 <= i < n, got {spec!r}")
+    return i, n
+
+
+def _key(job) -> list:
+    spec, cfg, seed = job
+    return [spec, cfg.get("name"), int(seed)]
+
+
+def _read(path: Path) -> dict[int, dict]:
+    """The finished entries of one JSONL, by job; a torn last line (an interrupted write) is dropped."""
+    out: dict[int, dict] = {}
+    if not path.is_file():
+        return out
+    lines = path.read_text().splitlines(keepends=True)
+    good = 0
+    for n, line in enumerate(lines):
+        try:
+            entry = json.loads(line)
+        except json.JSONDecodeError:
+            if n == len(lines) - 1:  # torn tail: cut it so the next line starts clean
+                with open(path, "r+") as fh:
+                    fh.truncate(good)
+                break
+            raise ConfigError(f"{path}: line {n + 1} is not JSON") from None
+        out[int(entry["job"])] = entry
+        good += len(line.encode())
+    return out
+
+
+def _trace_dir(path: Path) -> Path:
+    return path.with_name(path.name + ".traces")
+
+
+def run_shard(jobs: list, path, shard: str = "0/1", executor: str = "local", workers: int = 1,
+              traces: bool = True, progress: bool = False) -> int:
+    """Run shard ``i/n`` of ``jobs`` into the JSONL ``path`` (resuming it); returns the episodes run now."""
+    from tqdm import tqdm
+
+    from fti.evaluation import run_one
+
+    i, n = parse_shard(shard)
+    executor = choice("--executor", executor, EXECUTORS)
+    path = Path(path)
+    done = _read(path)
+    for j, entry in done.items():
+        if j >= len(jobs) or entry["key"] != _key(jobs[j]):
+            raise ConfigError(f"{path}: job {j} is {entry['key']}, not this plan's {_key(jobs[j]) if j < len(jobs) else None}"
+                              " (another controller, suite or seeds)")
+    todo = [j for j in range(len(jobs)) if j % n == i and j not in done]
+    if traces:
+        _trace_dir(path).mkdir(parents=True, exist_ok=True)
+    ray = _ray(workers) if executor == "ray" and todo else None
+    path.parent.mkdir(parents=True, exist_ok=True)
+    bar = tqdm(total=len(todo), disable=not progress, unit="ep", desc=f"shard {i}/{n}")
+    with open(path, "a") as fh:
+        def write(j: int, record: dict) -> None:
+            trace = record.pop("trace")
+            if traces:
+                tmp = _trace_dir(path) / f"{j}.tmp.npz"
+                np.savez_compressed(tmp, **trace)
+                os.replace(tmp, _trace_dir(path) / f"{j}.npz")
+            fh.write(json.dumps({"job": j, "key": _key(jobs[j]), "record": record}, allow_nan=False) + "\n")
+            fh.flush()
+            os.fsync(fh.fileno())
+            bar.update()
+
+        if ray is not None:
+            remote = ray.remote(run_one)
+            pending = {remote.remote(*jobs[j]): j for j in todo}
+            while pending:
+                ready, _ = ray.wait(list(pending), num_returns=1)
+                for ref in ready:
+                    write(pending.pop(ref), ray.get(ref))
+        elif workers > 1 and len(todo) > 1:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor, as_completed
+
+            with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+                futures = {pool.submit(run_one, *jobs[j]): j for j in todo}
+                for fut in as_completed(futures):
+                    write(futures[fut], fut.result())
+        else:
+            for j in todo:
+                write(j, run_one(*jobs[j]))
+    bar.close()
+    return len(todo)
+
+
+def _ray(workers: int):
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError('--executor ray: Ray is not installed; pip install "fti[ray]"') from None
+    address = os.environ.get("RAY_ADDRESS")
+    if address and address != "auto":
+        _probe(address)  # ray.init retries a dead address for minutes: ask the socket first
+    try:
+        if not ray.is_initialized():
+            if address:
+                ray.init(address=address, log_to_driver=False)
+            else:
+                ray.init(num_cpus=workers, log_to_driver=False, include_dashboard=False)
+    except (ConnectionError, RuntimeError, ValueError) as exc:
+        raise ConfigError(f"--executor ray: the Ray cluster at RAY_ADDRESS={address!r} does not answer ({exc})") \
+            from None
+    return ray
+
+
+def _probe(address: str, timeout_s: float = 5.0) -> None:
+    """A TCP connect to the head named by RAY_ADDRESS (``host:port`` or ``ray://host:port``)."""
+    import socket
+
+    hostport = address.split("://", 1)[-1]
+    host, _, port = hostport.rpartition(":")
+    try:
+        with socket.create_connection((host or hostport, int(port or 10001)), timeout=timeout_s):
+            pass
+    except (OSError, ValueError) as exc:
+        raise ConfigError(f"--executor ray: the Ray cluster at RAY_ADDRESS={address!r} does not answer ({exc}); "
+                          "start it with `ray start --head`, or unset RAY_ADDRESS for a local Ray") from None
+
+
+def merged_runner(paths):
+    """A job runner for :func:`fti.evaluation.evaluate` that returns the records of finished shards instead of
+    playing them; every job of the plan must be there once (traces ``None`` unless every episode kept one)."""
+    paths = [Path(p) for p in paths]
+    for p in paths:
+        if not p.is_file():
+            raise ConfigError(f"--merge: {p} does not exist")
+
+    def runner(jobs, **_ignored) -> list[dict]:
+        entries: dict[int, tuple[Path, dict]] = {}
+        for p in paths:
+            for j, entry in _read(p).items():
+                if j in entries and entries[j][1]["record"] != entry["record"]:
+                    raise ConfigError(f"--merge: job {j} is in {entries[j][0]} and {p} with different results")
+                entries[j] = (p, entry)
+        missing = [j for j in range(len(jobs)) if j not in entries]
+        if missing:
+            raise ConfigError(f"--merge: {len(missing)} of {len(jobs)} episodes missing (jobs {missing[:10]}...); "
+                              "run their shards (again) first")
+        extra = sorted(set(entries) - set(range(len(jobs))))
+        if extra:
+            raise ConfigError(f"--merge: jobs {extra[:10]} are not in this plan (another suite or seeds?)")
+        records = []
+        for j in range(len(jobs)):
+            p, entry = entries[j]
+            if entry["key"] != _key(jobs[j]):
+                raise ConfigError(f"--merge: {p} job {j} is {entry['key']}, not this plan's {_key(jobs[j])}")
+            rec = dict(entry["record"])
+            npz = _trace_dir(p) / f"{j}.npz"
+            rec["trace"] = dict(np.load(npz)) if npz.is_file() else None
+            records.append(rec)
+        return records
+
+    return runner
