@@ -91,10 +91,10 @@ def run_shard(jobs: list, path, shard: str = "0/1", executor: str = "local", wor
             raise ConfigError(f"{path}: job {j} is {entry['key']}, not this plan's {_key(jobs[j]) if j < len(jobs) else None}"
                               " (another controller, suite or seeds)")
     todo = [j for j in range(len(jobs)) if j % n == i and j not in done]
+    ray = _ray(workers) if executor == "ray" and todo else None  # before anything is written
+    path.parent.mkdir(parents=True, exist_ok=True)
     if traces:
         _trace_dir(path).mkdir(parents=True, exist_ok=True)
-    ray = _ray(workers) if executor == "ray" and todo else None
-    path.parent.mkdir(parents=True, exist_ok=True)
     bar = tqdm(total=len(todo), disable=not progress, unit="ep", desc=f"shard {i}/{n}")
     with open(path, "a") as fh:
         def write(j: int, record: dict) -> None:

@@ -67,7 +67,7 @@ def test_a_ray_address_that_does_not_answer_is_refused_before_any_episode(tmp_pa
     jobs = plan_jobs("lee_buss:tuned", _suite())[3]
     with pytest.raises(ConfigError, match="does not answer"):
         run_shard(jobs, tmp_path / "r.jsonl", "0/1", executor="ray")
-    assert not (tmp_path / "r.jsonl").exists()
+    assert list(tmp_path.iterdir()) == []  # nothing written
 
 
 def test_cli_shards_and_merge(tmp_path):
