@@ -12,7 +12,7 @@ from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
 from fti_env.validation import ConfigError
 
-VOLATILE = ("wall_time_s", "created_utc", "workers")
+VOLATILE = ("wall_time_s", "created_utc", "workers", "git_commit")  # when and where it ran
 
 
 def _suite():
