@@ -11,7 +11,7 @@ seed], "record": ...}`` to the shard's JSONL (flushed and fsynced) and, unless `
 its trace to ``<jsonl>.traces/<j>.npz``; so an interrupted shard, run again with the same
 arguments, skips what it finished (a torn last line is dropped) and runs the rest. The merge
 checks that every job of the plan is there exactly once with its key, and builds the results
-with :func:`fti.evaluation.evaluate` itself, so they equal an unsharded run's but for the wall
+with :func:`fti.evaluation.evaluate` itself, so they equal an unsharded run's but for the commit, the wall
 time, the date and the worker count (``tests/test_sweep.py``).
 
 ``--executor ray`` runs the shard's episodes as Ray tasks (the optional extra ``pip install
