@@ -13,7 +13,8 @@ never reads: ``eval_freq`` (env steps between evaluations), ``n_eval_episodes`` 
 A run writes ``runs/<algo>/<id>/`` (id ``seed<seed>`` unless ``--run-dir``):
 ``config.yml`` (the run record: algo, seed, env id, the env's settings and fti's),
 ``versions.json``, ``monitor/`` (``Monitor`` CSVs; an env id with a native vector env, its
-``vector_entry_point``, trains on it through :mod:`agents.sb3_vec_env`, else on SB3's ``DummyVecEnv``), ``tb/`` (TensorBoard: SB3's scalars
+``vector_entry_point``, trains on it through :mod:`agents.sb3_vec_env`, else, and always with
+``randomize``, on SB3's ``DummyVecEnv``), ``tb/`` (TensorBoard: SB3's scalars
 plus, at every evaluation, ``fti/force_rmse_n``, ``fti/score``, ``fti/failure_rate`` and
 ``fti/termination/<reason>`` on the eval scenarios), ``curves.jsonl`` (the same numbers,
 one line per evaluation, for :mod:`agents.learning_curves`), ``checkpoints/``
@@ -179,7 +180,8 @@ def train(algo: str, config_path: Path, evaluator: Evaluator | None = None, seed
     (run / "config.yml").write_text(yaml.safe_dump(record, sort_keys=False))
     (run / "versions.json").write_text(json.dumps(provenance or {}, indent=1))
 
-    if gym.spec(env_id).vector_entry_point is not None:  # a native (batched) vector env: helper E's adapter
+    # a native (batched) vector env through helper E's adapter; domain randomisation is not batched
+    if gym.spec(env_id).vector_entry_point is not None and not env_kwargs.get("randomize"):
         from stable_baselines3.common.vec_env import VecMonitor
 
         from agents.sb3_vec_env import make_sb3_vec_env

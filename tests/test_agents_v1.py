@@ -193,3 +193,23 @@ def test_direct_policy_controller_on_v0_replays_its_v1_training_env():
     np.testing.assert_array_equal(trace["f_true_n"][1:len(forces) + 1], forces)
     raw0, _ = gym.make("FTI/ForceTracking-v0", scenario=sc.to_config()).reset(seed=11)
     np.testing.assert_array_equal(feats[0], normalize(raw0))  # v1's observation is v0's, normalised
+
+
+@pytest.mark.parametrize("randomize", [None, {"payload_kg": [0.0, 0.3], "sensor_bias_n": [-0.5, 0.5]}])
+def test_residual_trains_on_the_vector_env_or_randomised_on_dummy_vec_env(tmp_path, randomize):
+    import yaml
+
+    from agents.train import train
+
+    kwargs = {"scenario": "random/train", "base": "lee_buss:tuned", **({"randomize": randomize} if randomize else {})}
+    cfg = {"FTI/Residual-v0": {"n_timesteps": 256, "policy": "MlpPolicy", "n_envs": 2,
+                               "normalize": {"norm_obs": True, "norm_reward": False}, "env_kwargs": kwargs,
+                               "policy_kwargs": {"net_arch": [8]}, "n_steps": 64, "batch_size": 64, "n_epochs": 1},
+           "fti": {"eval_freq": 10**9, "n_eval_episodes": 1, "checkpoint_freq": 10**9}}
+    path = tmp_path / "residual.yml"
+    path.write_text(yaml.safe_dump(cfg))
+    s = train("ppo", path, None, seed=0, run_dir=tmp_path / "run", progress=False)
+    assert s["timesteps"] >= 256
+    monitors = sorted(p.name for p in (tmp_path / "run" / "monitor").iterdir())
+    # randomised: one Monitor CSV per DummyVecEnv sub-env; else the native vector env's VecMonitor file
+    assert monitors == (["0.monitor.csv", "1.monitor.csv"] if randomize else ["vec.monitor.csv"])
