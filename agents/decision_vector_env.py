@@ -29,7 +29,7 @@ from gymnasium.vector.utils import batch_space
 from agents.decision_env import WORST_DECISION_REWARD
 from fti_env.safety import SAFETY_FACTOR
 from fti_env.validation import ConfigError, as_int
-from fti_env.vector_env import ForceTrackingVectorEnv
+from fti_env.vector_env import ForceTrackingVectorEnv, sub_env_seeds
 
 
 class DecisionVectorEnv(VectorEnv):
@@ -66,14 +66,7 @@ class DecisionVectorEnv(VectorEnv):
     # ------------------------------------------------------------------ API
     def reset(self, *, seed: int | list | None = None, options: dict | None = None):
         n = self.num_envs
-        if seed is None:
-            seeds = [None] * n
-        elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
-            seeds = [int(seed) + i for i in range(n)]
-        elif isinstance(seed, (list, tuple)) and len(seed) == n:
-            seeds = list(seed)
-        else:
-            raise ConfigError(f"seed: expected None, an int or a list of {n} seeds, got {seed!r}")
+        seeds = sub_env_seeds(seed, n)
         mask = np.ones(n, bool)
         if options is not None:
             if not isinstance(options, dict) or set(options) - {"reset_mask"}:

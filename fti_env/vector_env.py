@@ -59,6 +59,17 @@ _INFO_KEYS = ("t_s", "f_true_n", "f_measured_n", "f_d_n", "k_e_n_per_m", "x_e_m"
               "x_c_m", "x_dc_m", "reward_force", "reward_smooth", "reward_terminal", "action_clipped")
 
 
+def sub_env_seeds(seed: int | list | None, n: int) -> list:
+    """The seeds of n sub-envs as Gymnasium's vector envs give them: s + i for an int s, a list as is."""
+    if seed is None:
+        return [None] * n
+    if isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
+        return [int(seed) + i for i in range(n)]
+    if isinstance(seed, (list, tuple)) and len(seed) == n:
+        return list(seed)
+    raise ConfigError(f"seed: expected None, an int or a list of {n} seeds, got {seed!r}")
+
+
 class ForceTrackingVectorEnv(VectorEnv):
     """N ``FTI/ForceTracking-v0`` sub-envs on one batched plant; see the module docstring."""
 
@@ -254,14 +265,7 @@ class ForceTrackingVectorEnv(VectorEnv):
     # ------------------------------------------------------------------ API
     def reset(self, *, seed: int | list | None = None, options: dict | None = None):
         n = self.num_envs
-        if seed is None:
-            seeds = [None] * n
-        elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
-            seeds = [int(seed) + i for i in range(n)]
-        elif isinstance(seed, (list, tuple)) and len(seed) == n:
-            seeds = list(seed)
-        else:
-            raise ConfigError(f"seed: expected None, an int or a list of {n} seeds, got {seed!r}")
+        seeds = sub_env_seeds(seed, n)
         mask = np.ones(n, bool)
         if options is not None:
             if not isinstance(options, dict) or set(options) - {"scenario", "reset_mask"}:
