@@ -45,12 +45,14 @@ bench: $(STAMP)
 RESULTS := runs/results
 BASELINES := pure_impedance:paper lee_buss:paper lee_buss:paper_sampled lee_buss:tuned admittance_pi:tuned seraji_colbaugh:tuned jung_hsia_bonitz:tuned duan_variable_damping:tuned
 POLICIES := ppo sac
+METHODS := residual_sc residual_sc_dr residual_lb gain_v1 direct
 
-leaderboard: $(STAMP) ## every baseline and pretrained policy on paper, dev and test -> LEADERBOARD.md
+leaderboard: $(STAMP) ## every baseline and pretrained policy on paper, dev and test, every trained method (all its seeds) on test -> LEADERBOARD.md
 	for suite in paper dev test; do \
 	  for c in $(BASELINES); do $(FTI) eval $$c --suite $$suite --workers 2 --quiet --out $(RESULTS)/$$suite/$$(echo $$c | tr ':' '-').json || exit 1; done; \
 	  for p in $(POLICIES); do $(FTI) eval --policy $$p --suite $$suite --workers 2 --quiet --out $(RESULTS)/$$suite/policy-$$p.json || exit 1; done; \
 	done
+	for m in $(METHODS); do $(FTI) eval --policy agents/trained/$$m/seed* --method $$m --suite test --workers 2 --quiet --out $(RESULTS)/test/method-$$m.json || exit 1; done
 	$(FTI) leaderboard $(RESULTS)/paper $(RESULTS)/dev $(RESULTS)/test --out LEADERBOARD.md
 
 tune: $(STAMP)      ## re-run the gain search of every tunable baseline (writes configs/tuned/)
