@@ -69,13 +69,14 @@ class ForceSensor:
         self.model = model
         self._alpha = 1.0 if model.lowpass_hz is None else lowpass_alpha(model.lowpass_hz, period_s)
         self._state: float | None = None
+        self.ideal = model.is_ideal  # measure returns the true force unchanged
 
     def reset(self) -> None:
         self._state = None
 
     def measure(self, f_true_n: float, rng: np.random.Generator) -> float:
         m = self.model
-        if m.is_ideal:
+        if self.ideal:
             return f_true_n
         u = f_true_n + m.bias_n
         if m.noise_std_n > 0:

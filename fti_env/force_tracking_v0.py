@@ -104,6 +104,14 @@ from fti_env.wall import PhysicalWall, WallState
 
 MAX_JOINT_SPEED_RAD_S = 50.0
 
+# observation indices, by name (the layout's one home is fti_env.observation)
+(_O_F, _O_F_D, _O_E_F, _O_DE_F, _O_X, _O_XDOT, _O_S, _O_SDOT, _O_X_D, _O_X_DC, _O_PHASE) = (
+    obs_layout.IDX[name] for name in ("f_n", "f_d_n", "e_f_n", "de_f_dt_n_per_s", "x_m", "xdot_m_per_s", "s_m",
+                                      "sdot_m_per_s", "x_d_m", "x_dc_m", "phase"))
+_OBJ_SITE = mujoco.mjtObj.mjOBJ_SITE
+_mj_step, _mj_step1, _mj_step2, _mj_objectVelocity = mujoco.mj_step, mujoco.mj_step1, mujoco.mj_step2, \
+    mujoco.mj_objectVelocity
+
 
 @functools.lru_cache(maxsize=16)
 def _motion_table(motion, period_s: float, n_steps: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
@@ -158,6 +166,9 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._p_c = np.zeros(3)
         self._v_ff = np.zeros(3)
         self._obs = np.zeros(obs_layout.SIZE, dtype=np.float32)
+        self._sample = Sample()  # the last sample, refilled in place each step
+        self._ws = WallState(0.0, 0.0, 0.0, 0.0, 0.0)  # the wall state at the last sample, refilled in place
+        self._bind_views()
 
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=(obs_layout.SIZE,), dtype=np.float32)
@@ -173,8 +184,17 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         new = type(self).__new__(type(self))
         memo[id(self)] = new
         for key, value in self.__dict__.items():
-            setattr(new, key, None if key == "_renderer" else copy.deepcopy(value, memo))
+            if key not in self._VIEWS:
+                setattr(new, key, None if key == "_renderer" else copy.deepcopy(value, memo))
+        new._bind_views()
         return new
+
+    _VIEWS = ("_xpos", "_qvel", "_ctrl")  # views of self.data's arrays (a copied view would not be one)
+
+    def _bind_views(self) -> None:
+        self._xpos = self.data.site_xpos[self._site]
+        self._qvel = self.data.qvel
+        self._ctrl = self.data.ctrl[:N_JOINTS]
     # ------------------------------------------------------------------ helpers
     @property
     def dt(self) -> float:
@@ -195,11 +215,14 @@ class ForceTrackingEnv(gym.Env, EzPickle):
     def _measure(self, f_d: float) -> Sample:
         """The wall state, the true and the measured force at the current state and time. The wall is
         first refreshed there, so the force reported is the one the physics applies from this sample on."""
-        ws = self._ws = self.wall.state(self.data, self._t)
+        ws = self.wall.state_into(self._ws, self._xpos, self._t)
         if not (self._wall_static and self._k):  # a static wall keeps what reset set
             self.wall.update(self.data, self._t, ws.s_m)
         f_true = self.wall.force_n(self.data, ws)
-        return Sample(f_true, self._sensor.measure(f_true, self.np_random), f_d)
+        smp = self._sample
+        smp.f_true_n, smp.f_d_n, smp.diverged = f_true, f_d, False
+        smp.f_measured_n = f_true if self._sensor.ideal else self._sensor.measure(f_true, self.np_random)
+        return smp
 
     # ------------------------------------------------------------------ API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -232,6 +255,9 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._episode_end = None
         self._t_tol = 0.5 / sc.physics_hz
         self._motion_s, self._motion_v = _motion_table(sc.motion, sc.control_period_s, sc.n_control_steps)
+        # the scenario's derived numbers, read every step
+        self._period_s, self._n_steps, self._substeps = sc.control_period_s, sc.n_control_steps, sc.substeps
+        self._z_start_m, self._x_d_m, self._f_d = sc.motion.z_start_m, sc.x_d_m, sc.force
         # the wall's per-substep refresh (_physics) changes nothing on a flat wall of constant k_e
         self._wall_static = sc.wall.profile.kind == "flat" and not sc.wall.stiffness.switch_times_s
         mujoco.mj_forward(m, d)
@@ -250,7 +276,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         obs = self._observation()
         reason = self._termination(smp)
         terminated = reason is not None
-        truncated = (not terminated) and self._k >= self.scenario.n_control_steps
+        truncated = (not terminated) and self._k >= self._n_steps
         if terminated or truncated:
             self._episode_end = (f"terminated ({reason})" if terminated else
                                  f"truncated at duration_s = {self.scenario.duration_s:g} s")
@@ -282,14 +308,13 @@ class ForceTrackingEnv(gym.Env, EzPickle):
     def _before_step(self, a_raw: float) -> float:
         """Clip the action, set x_c = x_d - x_dc and the inner loop's torques; the wall for the physics."""
         a = min(1.0, max(-1.0, a_raw))
-        sc = self.scenario
-        d = self.data
-        s_d, v_s = self._motion_s[self._k], self._motion_v[self._k]  # sc.motion(t_k), tabulated
-        self._x_dc = a * self.x_dc_scale_m
-        self._p_c[0] = sc.x_d_m - self._x_dc
-        self._p_c[2] = sc.motion.z_start_m + s_d
-        self._v_ff[2] = v_s
-        d.ctrl[:N_JOINTS] = self.inner.torques(d, self._p_c, self._v_ff)
+        k = self._k
+        x_dc = self._x_dc = a * self.x_dc_scale_m
+        p_c = self._p_c
+        p_c[0] = self._x_d_m - x_dc
+        p_c[2] = self._z_start_m + self._motion_s[k]  # sc.motion(t_k), tabulated
+        self._v_ff[2] = self._motion_v[k]
+        self.inner.torques(self.data, p_c, self._v_ff, out=self._ctrl)
         return a
 
     def _physics(self) -> None:
@@ -298,15 +323,14 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         the first substep's was set at the last sample), so the force the physics applies follows the
         true profile and stiffness schedule to the precision of one substep. Positions and
         velocities are current after."""
-        sc = self.scenario
-        m, d, n = self.model, self.data, sc.substeps
+        m, d, n = self.model, self.data, self._substeps
         if self._wall_static:  # a flat wall of constant k_e: every refresh would write the same values
-            mujoco.mj_step2(m, d)
+            _mj_step2(m, d)
             if n > 1:
-                mujoco.mj_step(m, d, n - 1)
-            mujoco.mj_step1(m, d)
+                _mj_step(m, d, n - 1)
+            _mj_step1(m, d)
             return
-        t0, h = self._t, 1.0 / sc.physics_hz
+        t0, h = self._t, 1.0 / self.scenario.physics_hz
         for i in range(n):
             if i:
                 self.wall.update(d, t0 + i * h, self.wall.s_m(d))
@@ -315,34 +339,40 @@ class ForceTrackingEnv(gym.Env, EzPickle):
 
     def _after_step(self) -> Sample:
         """Advance the clock; unless the state diverged, measure the force and update e_f and de_f/dt."""
-        sc = self.scenario
-        d = self.data
-        self._k += 1
-        t = self._t = self._k * sc.control_period_s
-        f_d = sc.force(t)
-        speed2 = float(np.dot(d.qvel, d.qvel))
+        period = self._period_s
+        k = self._k = self._k + 1
+        t = self._t = k * period
+        f_d = self._f_d(t)
+        qvel = self._qvel
+        speed2 = float(np.dot(qvel, qvel))
         # MuJoCo resets the state itself (time back to 0) when it meets NaN/inf: check both
-        if not speed2 < MAX_JOINT_SPEED_RAD_S**2 or d.time < t - self._t_tol:
-            return Sample(0.0, 0.0, f_d, diverged=True)
+        if not speed2 < MAX_JOINT_SPEED_RAD_S**2 or self.data.time < t - self._t_tol:
+            smp = self._sample
+            smp.f_true_n, smp.f_measured_n, smp.f_d_n, smp.diverged = 0.0, 0.0, f_d, True
+            return smp
         smp = self._measure(f_d)
         e_f = f_d - smp.f_measured_n
-        self._de_f += self._de_alpha * ((e_f - self._e_f) / sc.control_period_s - self._de_f)
+        self._de_f += self._de_alpha * ((e_f - self._e_f) / period - self._de_f)
         self._e_f = e_f
         return smp
 
     def _observation(self) -> np.ndarray:
         """The observation (:mod:`fti_env.observation`); after a divergence, the last finite one."""
-        if not self._sample.diverged:
-            sc = self.scenario
-            d = self.data
-            mujoco.mj_objectVelocity(self.model, d, mujoco.mjtObj.mjOBJ_SITE, self._site, self._vel6, 0)
-            pos = d.site_xpos[self._site]
-            obs_layout.write(self._obs, {
-                "f_n": self._sample.f_measured_n, "f_d_n": self._sample.f_d_n, "e_f_n": self._e_f,
-                "de_f_dt_n_per_s": self._de_f, "x_m": pos[0], "xdot_m_per_s": self._vel6[3],
-                "s_m": pos[2] - sc.motion.z_start_m, "sdot_m_per_s": self._vel6[5], "x_d_m": sc.x_d_m,
-                "x_dc_m": self._x_dc, "phase": min(1.0, self._t / sc.duration_s),
-            })
+        smp = self._sample
+        if not smp.diverged:
+            vel6, pos, o = self._vel6, self._xpos, self._obs
+            _mj_objectVelocity(self.model, self.data, _OBJ_SITE, self._site, vel6, 0)
+            o[_O_F] = smp.f_measured_n
+            o[_O_F_D] = smp.f_d_n
+            o[_O_E_F] = self._e_f
+            o[_O_DE_F] = self._de_f
+            o[_O_X] = pos[0]
+            o[_O_XDOT] = vel6[3]
+            o[_O_S] = pos[2] - self._z_start_m
+            o[_O_SDOT] = vel6[5]
+            o[_O_X_D] = self._x_d_m
+            o[_O_X_DC] = self._x_dc
+            o[_O_PHASE] = min(1.0, self._t / self.scenario.duration_s)
         return self._obs.copy()
 
     def _termination(self, smp: Sample) -> str | None:
@@ -372,7 +402,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
 
     def _info(self, smp: Sample, r_force, r_smooth, r_term, clipped) -> dict:
         ws: WallState = self._ws
-        x_d = self.scenario.x_d_m
+        x_d = self._x_d_m
         return {
             "t_s": self._t, "f_true_n": smp.f_true_n, "f_measured_n": smp.f_measured_n, "f_d_n": smp.f_d_n,
             "k_e_n_per_m": ws.k_e_n_per_m, "x_e_m": ws.x_e_m, "penetration_m": ws.penetration_m,

@@ -61,10 +61,16 @@ class PhysicalWall:
 
     def state(self, d: mujoco.MjData, t_s: float) -> WallState:
         """x, s, x_e(s), k_e(t) and the penetration at the current positions of ``d``."""
-        x, _, z = d.site_xpos[self.site]
-        s = z - self.z_start_m
+        return self.state_into(WallState(0.0, 0.0, 0.0, 0.0, 0.0), d.site_xpos[self.site], t_s)
+
+    def state_into(self, ws: WallState, tip_pos, t_s: float) -> WallState:
+        """:meth:`state` written into ``ws`` from the tool tip's position ``tip_pos`` (a view of
+        ``d.site_xpos[site]``); the env's per-step form, which allocates nothing."""
+        x = tip_pos[0]
+        s = tip_pos[2] - self.z_start_m
         x_e = self.spec.surface_m(s)
-        return WallState(x, s, x_e, self.spec.stiffness(t_s), x - x_e)
+        ws.x_m, ws.s_m, ws.x_e_m, ws.k_e_n_per_m, ws.penetration_m = x, s, x_e, self.spec.stiffness(t_s), x - x_e
+        return ws
 
     def force_n(self, d: mujoco.MjData, st: WallState) -> float:
         """The true normal contact force on the tool (N) at the current state."""
