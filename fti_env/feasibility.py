@@ -101,6 +101,9 @@ from fti_env.arm import InnerLoop, load_model, solve_start_pose
 from fti_env.validation import ConfigError
 
 OMEGA_H_MAX = 0.5
+#: stiffness switches closer together than this compound (the tuned laws take about 0.5 s to bring the
+#: force back to f_d after a switch, docs/inner_loop.md): their ratios multiply in the switch rule
+SWITCH_REACTION_S = 1.0
 OMEGA_T_MAX = 2.0
 MAX_DURATION_S = 60.0
 MAX_PHYSICS_HZ = 100_000
@@ -237,15 +240,24 @@ def check_feasible(sc: "Scenario") -> None:
                               f"{bound:g} Hz (control Nyquist rate {sc.control_hz / 2:g} Hz)")
 
     # 3. stiffness switches
+    # Switches closer together than SWITCH_REACTION_S compound: the force has no time to come back
+    # to f_d between them, so the product of their ratios is what scales it.
     k = sc.wall.stiffness.values_n_per_m
-    for i, t in enumerate(sc.wall.stiffness.switch_times_s):
+    times = sc.wall.stiffness.switch_times_s
+    for i, t in enumerate(times):
         f_before = max(sc.force(t - sc.control_period_s), sc.force(math.nextafter(t, -math.inf)))
-        f_after = k[i + 1] / k[i] * f_before
-        if f_after >= safety:
-            raise ConfigError(
-                f"wall.stiffness.k_e_n_per_m[{i + 1}]: the switch {k[i]:g} -> {k[i + 1]:g} N/m at t = {t:g} s "
-                f"scales f_d = {f_before:g} N by {k[i + 1] / k[i]:g} to {f_after:g} N, not below "
-                f"safety_force_n = {safety:g} N")
+        ratio = 1.0
+        for j in range(i, len(times)):
+            if times[j] - t >= SWITCH_REACTION_S:
+                break
+            ratio *= k[j + 1] / k[j]
+            f_after = ratio * f_before
+            if f_after >= safety:
+                within = "" if j == i else f" and the {j - i} switch(es) within {SWITCH_REACTION_S:g} s after it"
+                raise ConfigError(
+                    f"wall.stiffness.k_e_n_per_m[{j + 1}]: the switch {k[i]:g} -> {k[i + 1]:g} N/m at t = {t:g} s"
+                    f"{within} scale f_d = {f_before:g} N by {ratio:g} to {f_after:g} N, not below "
+                    f"safety_force_n = {safety:g} N")
 
     # 9. sensor
     for name in ("bias_n", "noise_std_n", "resolution_n"):

@@ -267,6 +267,17 @@ def test_a_ramp_at_the_switch_is_judged_by_f_d_before_the_switch():
     assert _load(cfg).force.max_n() == 100.0
 
 
+def test_switches_within_the_reaction_window_compound():
+    """x3 then x3 within 2 ms scales 50 N by 9 to 450 N (> 300 N): refused though each switch alone
+    (50 -> 150 N) is fine; the same two switches 3 s apart are accepted (the force is back at f_d)."""
+    def wall(times):
+        return {"x_e_m": 0.4, "stiffness": {"kind": "piecewise", "k_e_n_per_m": [1e4, 3e4, 9e4],
+                                             "switch_times_s": times}}
+    with pytest.raises(ConfigError, match=r"k_e_n_per_m\[2\].*by 9 to 450 N"):
+        _load(_fig6(wall=wall([5.0, 5.002])))
+    _load(_fig6(wall=wall([3.0, 6.0])))
+
+
 def test_shipped_presets_and_family_draws_are_feasible():
     """Every preset is feasible (they are the paper's); 50 draws of each family are too."""
     for name in available_scenarios():
