@@ -93,6 +93,20 @@ class SpringWallContact:
     def __init__(self, model: mujoco.MjModel):
         self.m = model
         self.act = model.actuator("wall_spring").id
+        self._make_views()
+
+    def _make_views(self) -> None:
+        """Views of the actuator's gear and bias in the MjModel (fixed memory), written every substep."""
+        self._gear = self.m.actuator_gear[self.act]
+        self._bias = self.m.actuator_biasprm[self.act]
+
+    def __getstate__(self):
+        """Pickle and copy.deepcopy without the views (a copied view is no longer one): rebuilt after."""
+        return {k: v for k, v in self.__dict__.items() if k not in ("_gear", "_bias")}
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        self._make_views()
 
     def enable(self, x_e_m: float) -> None:
         """Zero force until the first ``update``; the wall body is placed for the picture only."""
@@ -109,11 +123,11 @@ class SpringWallContact:
         computed with the old one: ``mj_transmission`` redoes them, else the first substep after a
         change of slope would press with the old line's length (hundreds of N at an indent's kink)."""
         gear_z, bias0, bias1 = self.tangent(k_e_n_per_m, x_e_m, slope, z_m)
-        gear = self.m.actuator_gear[self.act]
+        gear = self._gear
         if gear[2] != gear_z:
             gear[2] = gear_z
             mujoco.mj_transmission(self.m, d)
-        bias = self.m.actuator_biasprm[self.act]
+        bias = self._bias
         bias[0] = bias0
         bias[1] = bias1
 

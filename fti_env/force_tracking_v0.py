@@ -109,8 +109,7 @@ MAX_JOINT_SPEED_RAD_S = 50.0
     obs_layout.IDX[name] for name in ("f_n", "f_d_n", "e_f_n", "de_f_dt_n_per_s", "x_m", "xdot_m_per_s", "s_m",
                                       "sdot_m_per_s", "x_d_m", "x_dc_m", "phase"))
 _OBJ_SITE = mujoco.mjtObj.mjOBJ_SITE
-_mj_step, _mj_step1, _mj_step2, _mj_objectVelocity = mujoco.mj_step, mujoco.mj_step1, mujoco.mj_step2, \
-    mujoco.mj_objectVelocity
+_mj_objectVelocity = mujoco.mj_objectVelocity
 
 
 @functools.lru_cache(maxsize=16)
@@ -325,15 +324,16 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         velocities are current after."""
         m, d, n = self.model, self.data, self._substeps
         if self._wall_static:  # a flat wall of constant k_e: every refresh would write the same values
-            _mj_step2(m, d)
+            mujoco.mj_step2(m, d)
             if n > 1:
-                _mj_step(m, d, n - 1)
-            _mj_step1(m, d)
+                mujoco.mj_step(m, d, n - 1)
+            mujoco.mj_step1(m, d)
             return
         t0, h = self._t, 1.0 / self.scenario.physics_hz
+        wall, tip_pos = self.wall, self._xpos
         for i in range(n):
             if i:
-                self.wall.update(d, t0 + i * h, self.wall.s_m(d))
+                wall.update(d, t0 + i * h, wall.s_m(tip_pos))
             mujoco.mj_step2(m, d)
             mujoco.mj_step1(m, d)
 
