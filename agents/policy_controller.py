@@ -148,7 +148,7 @@ def _zoo_dir(folder: Path) -> tuple[Path, Path, dict] | None:
     return None
 
 
-def _policy_files(spec: str) -> tuple[Path, Path, dict | None]:
+def policy_files(spec: str) -> tuple[Path, Path, dict | None]:
     """(model, vecnormalize path, run record or None) for a pretrained name, a run or Zoo directory, or a .zip."""
     path = PRETRAINED_DIR / spec if spec in ALGOS else Path(spec)
     if path.is_dir():
@@ -174,7 +174,7 @@ def load_policy_controller(spec: str, normalize: bool = True) -> PolicyControlle
     """
     from stable_baselines3 import PPO, SAC
 
-    model_path, norm_path, record = _policy_files(spec)
+    model_path, norm_path, record = policy_files(spec)
     if not model_path.is_file():
         raise ConfigError(f"policy: {str(model_path)!r} does not exist; give 'ppo', 'sac', a run or RL Zoo "
                           "log directory, or a policy .zip")

@@ -37,9 +37,13 @@ def cmd_run(args) -> int:
     from fti.video import record_episode
 
     from fti import cli_args
+    from fti_env.validation import ConfigError
 
     out = cli_args.output_folder("--out", args.out)
     cli_args.non_negative_int("--seed", args.seed)
+    repeated = sorted({c for c in args.controller if args.controller.count(c) > 1})
+    if repeated:
+        raise ConfigError(f"--controller: each controller once, {repeated} repeated")
     traces = {}
     for spec in args.controller:
         if args.video:
@@ -100,6 +104,13 @@ def cmd_eval(args) -> int:
         cli_args.distinct_paths("--scenario", args.scenario)
     if args.no_normalize and not args.policy:
         raise ConfigError("--no-normalize: applies to learned policies; give them with --policy")
+    if args.policy:
+        from agents.policy_controller import policy_files
+
+        models = [str(policy_files(p)[0].resolve()) for p in args.policy]
+        repeated = sorted({p for p, m in zip(args.policy, models) if models.count(m) > 1})
+        if repeated:
+            raise ConfigError(f"--policy: each training run once; {repeated} name the same model")
     prefix = "policy_raw" if args.no_normalize else "policy"
     specs = [f"{prefix}:{p}" for p in args.policy] if args.policy else ([args.controller] if args.controller else [])
     if not specs:
@@ -230,6 +241,10 @@ def cmd_tune(args) -> int:
 
     cli_args.workers("--workers", args.workers)
     cli_args.output_folder("--out-dir", args.out_dir)
+    cli_args.non_negative_int("--seed", args.seed)
+    cli_args.non_negative_int("--refine-rounds", args.refine_rounds)
+    for flag in ("n_scenarios", "n_candidates", "n_refine"):
+        cli_args.positive_int("--" + flag.replace("_", "-"), getattr(args, flag))
     for name in args.controller:
         rec = tune(name, n_scenarios=args.n_scenarios, n_candidates=args.n_candidates,
                    refine_rounds=args.refine_rounds, n_refine=args.n_refine, seed=args.seed, workers=args.workers,
@@ -250,8 +265,12 @@ def cmd_demo(args) -> int:
 
 
 def cmd_train(args) -> int:
+    from fti import cli_args
     from fti.training import train_from_cli
 
+    cli_args.non_negative_int("--seed", args.seed)
+    if args.n_timesteps is not None:
+        cli_args.positive_int("--n-timesteps", args.n_timesteps)
     return train_from_cli(args)
 
 

@@ -91,6 +91,9 @@ def _check_types(data: dict, path: Path) -> None:
             isinstance(m, dict) and (m.get("value") is None or number(m.get("value"))) and isinstance(m.get("n_missing"), int)
             for m in metrics.values()):
         bad("aggregate.metrics", "a mapping of {value: number or null, n_missing: integer}")
+    missing = [c for c in COLUMNS if c not in metrics]
+    if missing:
+        bad("aggregate.metrics", f"every column {list(COLUMNS)}, missing {missing}")
     eps = data["episodes"]
     if not isinstance(eps, list) or not eps:
         bad("episodes", "a non-empty list")

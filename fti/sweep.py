@@ -50,7 +50,7 @@ def _key(job) -> list:
     return [spec, cfg.get("name"), int(seed)]
 
 
-def _read(path: Path) -> dict[int, dict]:
+def _read(path: Path, repair: bool = False) -> dict[int, dict]:
     """The finished entries of one JSONL, by job; a torn last line (an interrupted write) is dropped."""
     out: dict[int, dict] = {}
     if not path.is_file():
@@ -61,12 +61,18 @@ def _read(path: Path) -> dict[int, dict]:
         try:
             entry = json.loads(line)
         except json.JSONDecodeError:
-            if n == len(lines) - 1:  # torn tail: cut it so the next line starts clean
-                with open(path, "r+") as fh:
-                    fh.truncate(good)
+            if n == len(lines) - 1:  # torn tail: a resumed shard cuts it so the next line starts clean
+                if repair:
+                    with open(path, "r+") as fh:
+                        fh.truncate(good)
                 break
             raise ConfigError(f"{path}: line {n + 1} is not JSON") from None
-        out[int(entry["job"])] = entry
+        try:
+            job = int(entry["job"])
+            entry["key"]
+        except (KeyError, TypeError, ValueError):
+            raise ConfigError(f"{path}: line {n + 1}: not a shard line (no integer 'job' and its 'key')") from None
+        out[job] = entry
         good += len(line.encode())
     return out
 
@@ -85,7 +91,7 @@ def run_shard(jobs: list, path, shard: str = "0/1", executor: str = "local", wor
     i, n = parse_shard(shard)
     executor = choice("--executor", executor, EXECUTORS)
     path = Path(path)
-    done = _read(path)
+    done = _read(path, repair=True)
     for j, entry in done.items():
         if j >= len(jobs) or entry["key"] != _key(jobs[j]):
             raise ConfigError(f"{path}: job {j} is {entry['key']}, not this plan's {_key(jobs[j]) if j < len(jobs) else None}"

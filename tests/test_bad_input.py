@@ -1,6 +1,8 @@
 """Bad input is rejected at the boundary with an error naming the field and the allowed values."""
 
+import json
 import re
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -129,11 +131,13 @@ def test_bad_family_file(tmp_path):
 def _results_file(tmp_path, name, **changes):
     import json
 
+    from fti.leaderboard import COLUMNS
+
     data = {"format": 2, "controller": name, "kind": "controller", "runs": [name], "suite": "paper",
             "suite_version": 1, "suite_hash": "aaaa", "score_version": "2", "metrics_version": "2", "seeds": [0],
             "aggregate": {"score": {k: 1 for k in ("mean", "ci_low", "ci_high", "iqm", "failure_rate", "failure_ci_low",
                                                    "failure_ci_high", "n_scenarios", "n_episodes")},
-                          "metrics": {}},
+                          "metrics": {c: {"value": 1.0, "n_missing": 0} for c in COLUMNS}},
             "episodes": [{"scenario": "s", "seed": 0, "run": 0, "score": 1.0}]}
     data.update(changes)
     path = tmp_path / f"{name}.json"
@@ -165,10 +169,46 @@ def test_leaderboard_and_compare_refuse_bad_results(tmp_path, capsys):
     nan.write_text('{"format": 2, "score": NaN}')
     a = _results_file(tmp_path, "a")
     b = _results_file(tmp_path, "b", suite_hash="bbbb")
-    for argv, match in ((["leaderboard", old], "score v1"), (["leaderboard", str(nan)], "not a results JSON"),
+    hole = _results_file(tmp_path, "hole")
+    data = json.loads(Path(hole).read_text())
+    del data["aggregate"]["metrics"]["force_rmse"]
+    Path(hole).write_text(json.dumps(data))
+    for argv, match in ((["leaderboard", old], "score v1"), (["leaderboard", hole], r"missing \['force_rmse'\]"), (["leaderboard", str(nan)], "not a results JSON"),
                         (["leaderboard", str(tmp_path / "none.json")], "no such results file"),
                         (["compare", a, b], "hash aaaa .* hash bbbb"),
                         (["leaderboard", a, b], "hash aaaa .* hash bbbb")):
         assert main(argv) == 2
         err = capsys.readouterr().err.strip()
         assert "\n" not in err and re.search(match, err), (argv, err)
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["eval", "--policy", "ppo", "ppo", "--method", "m", "--suite", "paper"], "name the same model"),
+    (["eval", "--policy", "ppo", "agents/pretrained/ppo", "--method", "m", "--suite", "paper"],
+     "name the same model"),
+    (["tune", "lee_buss", "--seed", "-1"], "--seed: must be an integer >= 0"),
+    (["tune", "lee_buss", "--n-scenarios", "0"], "--n-scenarios: must be an integer >= 1"),
+    (["tune", "lee_buss", "--refine-rounds", "-1"], "--refine-rounds: must be an integer >= 0"),
+    (["train", "--algo", "ppo", "--seed", "-1"], "--seed: must be an integer >= 0"),
+    (["run", "paper/fig6", "--controller", "lee_buss:tuned", "lee_buss:tuned"], "each controller once"),
+])
+def test_other_commands_check_their_numbers_first(argv, match, capsys, tmp_path, monkeypatch):
+    from fti.cli import main
+
+    monkeypatch.chdir(Path(__file__).resolve().parents[1])  # agents/pretrained/ppo is a checkout path
+    if argv[0] in ("run", "train"):
+        argv = [*argv, "--out" if argv[0] == "run" else "--run-dir", str(tmp_path / "out")]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and re.search(match, err), (argv, err)
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
+
+
+def test_merge_refuses_a_line_that_is_not_a_shard_entry(tmp_path, capsys):
+    from fti.cli import main
+
+    bad = tmp_path / "b.jsonl"
+    bad.write_text('{"bad": 1}\n')
+    assert main(["eval", "lee_buss:tuned", "--suite", "paper", "--merge", str(bad),
+                 "--out", str(tmp_path / "m.json")]) == 2
+    assert re.search(r"line 1: not a shard line", capsys.readouterr().err)
