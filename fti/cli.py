@@ -168,8 +168,8 @@ trained method, all its training seeds, on `test` only, then `fti leaderboard`);
 [docs/benchmark.md](docs/benchmark.md). Per episode, score =
 100 (1 - RMS(f - f_d) / RMS(f_d)) over the whole episode: **100 = zero force error, 0 = applies no force**,
 floor -100, a failed episode at the floor. Ranked by the mean over scenarios of the seed-mean score with a
-95% bootstrap CI (scenarios resampled, seeds nested); `failed` is the fraction of failed episodes with its
-Wilson 95% CI; IQM (secondary) is over the scenario means. Scenarios without sensor noise run once. Metric
+95% bootstrap CI (scenarios resampled, seeds nested); `failed` is the mean over scenarios of each scenario's
+fraction of failed episodes, with a Wilson 95% CI over the scenarios as units; IQM (secondary) is over the scenario means. Scenarios without sensor noise run once. Metric
 columns: mean over scenarios of the seed-mean, "(k n/a)" = k episodes without a value. Results are ranked
 together only when their suite content hash (scenarios, seeds, score and metric versions) agrees.
 

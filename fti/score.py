@@ -27,8 +27,11 @@ statistical precipice", with scenarios as the independent units):
   failed episode entering at the floor; 95 % percentile-bootstrap CI from
   ``N_BOOTSTRAP`` resamples (rng seed ``BOOTSTRAP_SEED``) that resample the
   scenarios with replacement and, nested inside each drawn scenario, its episodes;
-- ``failure_rate``: failed episodes / episodes with a 95 % Wilson score interval
-  (``scipy.stats.binomtest(...).proportion_ci(method="wilson")``);
+- ``failure_rate``: the mean over scenarios of each scenario's fraction of failed episodes (so a
+  scenario weighs the same as in the headline), with a 95 % Wilson score interval that counts the
+  scenarios, not the episodes, as the units (n = number of scenarios): seeds and training runs of one
+  scenario are not independent draws, and counting them would narrow the interval (a method's five
+  runs would make 36 scenarios look like 180 units); ``n_failed`` counts failed episodes;
 - ``iqm`` (secondary): the interquartile mean (``scipy.stats.trim_mean``, 25 %
   cut at each end) of the per-scenario mean scores.
 
@@ -105,10 +108,12 @@ def _ci(reps: np.ndarray) -> tuple[float, float]:
     return float(np.quantile(reps, a)), float(np.quantile(reps, 1 - a))
 
 
-def wilson_interval(k: int, n: int) -> tuple[float, float]:
-    """95 % Wilson score interval of a proportion k / n."""
-    ci = stats.binomtest(int(k), int(n)).proportion_ci(confidence_level=CONFIDENCE, method="wilson")
-    return float(ci.low), float(ci.high)
+def wilson_interval(p: float, n: int) -> tuple[float, float]:
+    """95 % Wilson score interval of a proportion p observed over n units (p may be a mean of fractions)."""
+    z = stats.norm.ppf(0.5 + CONFIDENCE / 2)
+    centre = (p + z**2 / (2 * n)) / (1 + z**2 / n)
+    half = z * math.sqrt(p * (1 - p) / n + z**2 / (4 * n**2)) / (1 + z**2 / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
 
 
 def aggregate(scenarios: list[str], scores: list[float], failed: list[bool]) -> dict:
@@ -121,11 +126,11 @@ def aggregate(scenarios: list[str], scores: list[float], failed: list[bool]) -> 
         lo = hi = float(means[0])
     else:
         lo, hi = _ci(nested_bootstrap(groups))
-    k, n = int(np.sum(failed)), len(failed)
-    f_lo, f_hi = wilson_interval(k, n)
+    fail_rate = float(np.mean([g.mean() for g in _groups(scenarios, [float(f) for f in failed])]))
+    f_lo, f_hi = wilson_interval(fail_rate, len(groups))
     return {"mean": float(means.mean()), "ci_low": lo, "ci_high": hi, "iqm": iqm(means),
-            "failure_rate": k / n, "failure_ci_low": f_lo, "failure_ci_high": f_hi, "n_failed": k,
-            "n_scenarios": len(groups), "n_episodes": n}
+            "failure_rate": fail_rate, "failure_ci_low": f_lo, "failure_ci_high": f_hi,
+            "n_failed": int(np.sum(failed)), "n_scenarios": len(groups), "n_episodes": len(failed)}
 
 
 def probability_of_improvement(x: np.ndarray, y: np.ndarray) -> float:

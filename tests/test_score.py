@@ -116,14 +116,27 @@ def test_bit_identical_seeds_do_not_narrow_the_ci():
 
 
 @pytest.mark.parametrize("k, n", [(0, 20), (2, 20), (7, 72), (72, 72)])
-def test_wilson_interval_by_its_formula(k, n):
-    z = 1.959963984540054  # the 97.5 % normal quantile
-    p = k / n
-    centre = (p + z**2 / (2 * n)) / (1 + z**2 / n)
-    half = z * math.sqrt(p * (1 - p) / n + z**2 / (4 * n**2)) / (1 + z**2 / n)
-    lo, hi = wilson_interval(k, n)
-    assert lo == pytest.approx(max(0.0, centre - half), abs=1e-9)
-    assert hi == pytest.approx(min(1.0, centre + half), abs=1e-9)
+def test_wilson_interval_against_scipy(k, n):
+    """At whole counts the interval is scipy's Wilson interval (computed by scipy, not by our formula)."""
+    from scipy import stats
+
+    ref = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    assert wilson_interval(k / n, n) == pytest.approx((ref.low, ref.high), abs=1e-12)
+
+
+def test_failure_interval_counts_scenarios_not_episodes():
+    """36 scenarios, 3 of them failing in all 5 training runs (180 episodes, 15 failed): the rate is
+    3/36 either way, but the interval is Wilson's for 3 of 36 units, not 15 of 180 (scipy's numbers)."""
+    from scipy import stats
+
+    names = [f"s{i}" for i in range(36)] * 5
+    failed = [i % 36 < 3 for i in range(180)]
+    a = aggregate(names, [FLOOR_SCORE if f else 90.0 for f in failed], failed)
+    ref = stats.binomtest(3, 36).proportion_ci(confidence_level=0.95, method="wilson")
+    assert a["failure_rate"] == pytest.approx(3 / 36) and a["n_failed"] == 15
+    assert (a["failure_ci_low"], a["failure_ci_high"]) == pytest.approx((ref.low, ref.high), abs=1e-12)
+    narrow = stats.binomtest(15, 180).proportion_ci(confidence_level=0.95, method="wilson")
+    assert a["failure_ci_high"] - a["failure_ci_low"] > 1.5 * (narrow.high - narrow.low)
 
 
 def test_probability_of_improvement():
