@@ -257,6 +257,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         # the scenario's derived numbers, read every step
         self._period_s, self._n_steps, self._substeps = sc.control_period_s, sc.n_control_steps, sc.substeps
         self._z_start_m, self._x_d_m, self._f_d = sc.motion.z_start_m, sc.x_d_m, sc.force
+        self._duration_s = sc.duration_s
         # the wall's per-substep refresh (_physics) changes nothing on a flat wall of constant k_e
         self._wall_static = sc.wall.profile.kind == "flat" and not sc.wall.stiffness.switch_times_s
         mujoco.mj_forward(m, d)
@@ -333,7 +334,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         wall, tip_pos = self.wall, self._xpos
         for i in range(n):
             if i:
-                wall.update(d, t0 + i * h, wall.s_m(tip_pos))
+                wall.update(d, t0 + i * h, wall.s_m(tip_pos[2]))
             mujoco.mj_step2(m, d)
             mujoco.mj_step1(m, d)
 
@@ -360,19 +361,20 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         """The observation (:mod:`fti_env.observation`); after a divergence, the last finite one."""
         smp = self._sample
         if not smp.diverged:
-            vel6, pos, o = self._vel6, self._xpos, self._obs
+            vel6, ws, o = self._vel6, self._ws, self._obs  # ws: the tool's x and s at this sample
             _mj_objectVelocity(self.model, self.data, _OBJ_SITE, self._site, vel6, 0)
             o[_O_F] = smp.f_measured_n
             o[_O_F_D] = smp.f_d_n
             o[_O_E_F] = self._e_f
             o[_O_DE_F] = self._de_f
-            o[_O_X] = pos[0]
-            o[_O_XDOT] = vel6[3]
-            o[_O_S] = pos[2] - self._z_start_m
-            o[_O_SDOT] = vel6[5]
+            _, _, _, xdot, _, sdot = vel6.tolist()
+            o[_O_X] = ws.x_m
+            o[_O_XDOT] = xdot
+            o[_O_S] = ws.s_m
+            o[_O_SDOT] = sdot
             o[_O_X_D] = self._x_d_m
             o[_O_X_DC] = self._x_dc
-            o[_O_PHASE] = min(1.0, self._t / self.scenario.duration_s)
+            o[_O_PHASE] = min(1.0, self._t / self._duration_s)
         return self._obs.copy()
 
     def _termination(self, smp: Sample) -> str | None:

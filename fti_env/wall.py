@@ -55,9 +55,9 @@ class PhysicalWall:
         w = self.spec
         self.contact.update(d, w.stiffness(t_s), w.surface_m(s_m), w.profile.slope(s_m), self.z_start_m + s_m)
 
-    def s_m(self, tip_pos) -> float:
-        """The tool tip's distance along the wall, from its position ``tip_pos`` (``d.site_xpos[site]``)."""
-        return tip_pos[2] - self.z_start_m
+    def s_m(self, z_m: float) -> float:
+        """The distance along the wall of the tool tip at height ``z_m`` (world z)."""
+        return z_m - self.z_start_m
 
     def state(self, d: mujoco.MjData, t_s: float) -> WallState:
         """x, s, x_e(s), k_e(t) and the penetration at the current positions of ``d``."""
@@ -66,8 +66,8 @@ class PhysicalWall:
     def state_into(self, ws: WallState, tip_pos, t_s: float) -> WallState:
         """:meth:`state` written into ``ws`` from the tool tip's position ``tip_pos`` (a view of
         ``d.site_xpos[site]``); the env's per-step form, which allocates nothing."""
-        x = tip_pos[0]
-        s = self.s_m(tip_pos)
+        x, _, z = tip_pos.tolist()  # Python floats: cheaper to carry on than numpy scalars, the same values
+        s = self.s_m(z)
         x_e = self.spec.surface_m(s)
         ws.x_m, ws.s_m, ws.x_e_m, ws.k_e_n_per_m, ws.penetration_m = x, s, x_e, self.spec.stiffness(t_s), x - x_e
         return ws
