@@ -253,10 +253,10 @@ def check_feasible(sc: "Scenario") -> None:
             ratio *= k[j + 1] / k[j]
             f_after = ratio * f_before
             if f_after >= safety:
-                within = "" if j == i else f" and the {j - i} switch(es) within {SWITCH_REACTION_S:g} s after it"
+                within = "" if j == i else f" (with the {j - i} switch(es) within {SWITCH_REACTION_S:g} s after it)"
                 raise ConfigError(
                     f"wall.stiffness.k_e_n_per_m[{j + 1}]: the switch {k[i]:g} -> {k[i + 1]:g} N/m at t = {t:g} s"
-                    f"{within} scale f_d = {f_before:g} N by {ratio:g} to {f_after:g} N, not below "
+                    f"{within} scales f_d = {f_before:g} N by {ratio:g} to {f_after:g} N, not below "
                     f"safety_force_n = {safety:g} N")
 
     # 9. sensor
