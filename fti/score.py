@@ -113,7 +113,8 @@ def wilson_interval(p: float, n: int) -> tuple[float, float]:
     z = stats.norm.ppf(0.5 + CONFIDENCE / 2)
     centre = (p + z**2 / (2 * n)) / (1 + z**2 / n)
     half = z * math.sqrt(p * (1 - p) / n + z**2 / (4 * n**2)) / (1 + z**2 / n)
-    return max(0.0, centre - half), min(1.0, centre + half)
+    # the interval contains p; min/max only undo the rounding at p = 0 and p = 1
+    return float(min(p, max(0.0, centre - half))), float(max(p, min(1.0, centre + half)))
 
 
 def aggregate(scenarios: list[str], scores: list[float], failed: list[bool]) -> dict:

@@ -124,6 +124,13 @@ def test_wilson_interval_against_scipy(k, n):
     assert wilson_interval(k / n, n) == pytest.approx((ref.low, ref.high), abs=1e-12)
 
 
+@pytest.mark.parametrize("n", [1, 7, 36, 54, 270])
+def test_wilson_interval_contains_the_rate_at_its_ends(n):
+    for p in (0.0, 1.0):
+        lo, hi = wilson_interval(p, n)
+        assert lo <= p <= hi
+
+
 def test_failure_interval_counts_scenarios_not_episodes():
     """36 scenarios, 3 of them failing in all 5 training runs (180 episodes, 15 failed): the rate is
     3/36 either way, but the interval is Wilson's for 3 of 36 units, not 15 of 180 (scipy's numbers)."""
