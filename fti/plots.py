@@ -94,7 +94,7 @@ def plot_metric_chart(results: list[dict], path: str | Path, title: str = "") ->
     ferr = np.array([[r - 100 * x["failure_ci_low"] for r, x in zip(rate, s)],
                      [100 * x["failure_ci_high"] - r for r, x in zip(rate, s)]])
     axes[1].barh(y, rate, xerr=ferr, color="tab:red", capsize=3)
-    axes[1].set(title="failed episodes (Wilson 95% CI)", xlabel="failed [%]", xlim=(0, 100))
+    axes[1].set(title="failed (mean over scenarios, Wilson 95% CI)", xlabel="failed [%]", xlim=(0, 100))
     for ax, metric in zip(axes[2:], CHART_METRICS):
         cells = [r["aggregate"]["metrics"][metric] for r in rows]
         values = np.array([np.nan if c["value"] is None else c["value"] for c in cells], dtype=float)
