@@ -77,8 +77,8 @@ class ScenarioFamily:
         try:
             cfg = check_keys(source, cfg, ["name", "description", "family", "base"], required=["family"])
             f = check_keys("family", cfg["family"], _FAMILY_KEYS, required=_FAMILY_KEYS)
-            profile_ranges = _profile_ranges(f["profiles"])
-            force_ranges = _force_ranges(f["force_kinds"])
+            profile_ranges = _kind_ranges(f["profiles"], "profiles", profile_class)
+            force_ranges = _kind_ranges(f["force_kinds"], "force_kinds", force_class)
             base = dict(cfg.get("base") or {})
             for key in ("wall", "force", "x_d_m", "sensor", "name"):
                 if key in base:
@@ -148,19 +148,11 @@ class ScenarioFamily:
         return cfg
 
 
-def _profile_ranges(cfg) -> dict[str, dict]:
-    """``{kind: {param: (lo, hi) | value}}`` from the family's ``profiles`` mapping."""
+def _kind_ranges(cfg, field: str, class_of) -> dict[str, dict]:
+    """``{kind: {param: (lo, hi) | value}}`` from the family's ``field`` mapping (``profiles``,
+    ``force_kinds``); ``class_of(kind, field)`` is the kind's registry lookup."""
     if not isinstance(cfg, dict) or not cfg:
-        raise ConfigError("family.profiles: expected a non-empty mapping {kind: {param: [low, high], ...}}, "
+        raise ConfigError(f"family.{field}: expected a non-empty mapping {{kind: {{param: [low, high], ...}}}}, "
                           f"got {cfg!r}")
-    return {str(kind): profile_class(kind, "family.profiles").parse_ranges(ranges, f"family.profiles.{kind}")
-            for kind, ranges in cfg.items()}
-
-
-def _force_ranges(cfg) -> dict[str, dict]:
-    """``{kind: {param: (lo, hi) | value}}`` from the family's ``force_kinds`` mapping."""
-    if not isinstance(cfg, dict) or not cfg:
-        raise ConfigError("family.force_kinds: expected a non-empty mapping {kind: {param: [low, high], ...}}, "
-                          f"got {cfg!r}")
-    return {str(kind): force_class(kind, "family.force_kinds").parse_ranges(ranges, f"family.force_kinds.{kind}")
+    return {str(kind): class_of(kind, f"family.{field}").parse_ranges(ranges, f"family.{field}.{kind}")
             for kind, ranges in cfg.items()}
