@@ -61,6 +61,30 @@ def test_residual_at_zero_is_its_base_law_exactly():
     np.testing.assert_array_equal(trace["f_true_n"][ends], forces)
 
 
+def _play(env, obs, actions):
+    """Step ``env`` with ``actions`` until it ends: (observations from ``obs`` on, true forces, terminated)."""
+    feats, forces, term = [obs], [], False
+    for a in actions:
+        obs, _, term, trunc, info = env.step(a)
+        feats.append(obs)
+        forces.append(info["f_true_n"])
+        if term or trunc:
+            break
+    return feats, forces, term
+
+
+class _Replay:
+    """A stand-in SB3 model that answers with ``actions`` in turn and records what it was shown."""
+
+    def __init__(self, actions):
+        self.actions = actions
+        self.seen = []
+
+    def predict(self, f, deterministic=True):
+        self.seen.append(np.array(f, copy=True))
+        return self.actions[min(len(self.seen), len(self.actions)) - 1], None
+
+
 @pytest.mark.parametrize("env_id, kwargs", [
     ("FTI/GainTuning-v1", {"control_steps_per_decision": 7}),
     ("FTI/Residual-v0", {"control_steps_per_decision": 4, "base": "seraji_colbaugh:tuned"}),
@@ -75,22 +99,8 @@ def test_v1_envs_and_their_policy_controllers_share_one_schedule(env_id, kwargs)
     shape = env.action_space.shape
     actions = np.random.default_rng(3).uniform(-0.3, 0.3, size=(41, *shape)).astype(np.float32)
     obs, _ = env.reset(seed=11)
-    feats, forces = [obs], []
-    for a in actions[:40]:
-        obs, _, term, trunc, info = env.step(a)
-        feats.append(obs)
-        forces.append(info["f_true_n"])
-        if term or trunc:
-            break
-
-    class Replay:
-        seen = []
-
-        def predict(self, f, deterministic=True):
-            self.seen.append(np.array(f, copy=True))
-            return actions[min(len(self.seen), len(actions)) - 1], None
-
-    replay = Replay()
+    feats, forces, term = _play(env, obs, actions[:40])
+    replay = _Replay(actions)
     ctrl = PolicyController(replay, None, SCHEDULES[env_id](kwargs), label="replay")
     inner_seed = int(np.random.default_rng(11).integers(2**31 - 1))
     trace = run_episode(gym.make("FTI/ForceTracking-v0", scenario=sc.to_config()), ctrl, seed=inner_seed, scenario=sc)
@@ -170,22 +180,8 @@ def test_direct_policy_controller_on_v0_replays_its_v1_training_env():
     env = gym.make("FTI/ForceTracking-v1", scenario=sc.to_config(), normalize_obs=True)
     obs, _ = env.reset(seed=11)
     actions = 0.02 + 0.01 * np.sin(np.arange(300) / 7.0)[:, None].astype(np.float32)
-    feats, forces = [obs], []
-    for a in actions[:-1]:
-        obs, _, term, trunc, info = env.step(a)
-        feats.append(obs)
-        forces.append(info["f_true_n"])
-        if term or trunc:
-            break
-
-    class Replay:
-        seen = []
-
-        def predict(self, f, deterministic=True):
-            self.seen.append(np.array(f, copy=True))
-            return actions[min(len(self.seen), len(actions)) - 1], None
-
-    replay = Replay()
+    feats, forces, term = _play(env, obs, actions[:-1])
+    replay = _Replay(actions)
     ctrl = PolicyController(replay, None, SCHEDULES["FTI/ForceTracking-v1"]({"normalize_obs": True}), label="replay")
     trace = run_episode(gym.make("FTI/ForceTracking-v0", scenario=sc.to_config()), ctrl, seed=11, scenario=sc)
     n = len(forces) if term else len(forces) + 1
