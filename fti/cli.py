@@ -132,32 +132,48 @@ def cmd_eval(args) -> int:
     controller = specs if len(specs) > 1 else specs[0]
     if args.shard is not None or args.jsonl is not None:  # one shard into its JSONL (fti.sweep), no results
         from fti.evaluation import plan_jobs
-        from fti.sweep import parse_shard, run_shard
+        from fti.sweep import Plan, parse_shard, run_shard
 
-        if args.shard is None or args.jsonl is None or args.merge:
-            raise ConfigError("--shard i/n and --jsonl PATH go together (and without --merge)")
+        if args.shard is None or args.jsonl is None:
+            raise ConfigError("--shard i/n and --jsonl PATH go together")
         parse_shard(args.shard)
-        jobs = plan_jobs(controller, suite, seeds, args.method)[3]
-        n = run_shard(jobs, args.jsonl, args.shard, executor=args.executor, workers=workers,
+        runs, used_seeds = plan_jobs(controller, suite, seeds, args.method)[:2]
+        plan = Plan(runs=tuple(runs), label=args.method, suite=suite, seeds=tuple(used_seeds))
+        n = run_shard(plan, args.jsonl, args.shard, executor=args.executor, workers=workers,
                       traces=not args.no_traces, progress=not args.quiet)
-        print(f"shard {args.shard}: {n} episodes run now, all in {args.jsonl}")
+        print(f"shard {args.shard}: {n} episodes run now, all in {args.jsonl}; merge the shards with `fti merge`")
         return 0
     if args.executor != "local":
-        raise ConfigError("--executor: runs shards (--shard i/n --jsonl PATH); merge them with --merge")
-    runner = None
-    if args.merge:
-        from fti.sweep import merged_runner
-
-        runner = merged_runner(args.merge)
+        raise ConfigError("--executor: runs shards (--shard i/n --jsonl PATH); merge them with `fti merge`")
     out = Path(args.out or f"runs/results/{_slug(args.method or specs[0])}__{_slug(suite.name)}.json")
     cli_args.output_file("--out", out, suffix=".json",
                          companions=[sidecar(out, "traces.npz"), sidecar(out, "episodes.csv")])
     results, traces = evaluate(controller, suite, seeds=seeds,
                                workers=workers, progress=not args.quiet, label=args.method,
-                               backend=args.backend, runner=runner)
+                               backend=args.backend)
     write_results(results, None if args.no_traces else traces, out)
     print(markdown_table([results]))
     print(f"wrote {out}")
+    return 0
+
+
+def cmd_merge(args) -> int:
+    """Score finished shards (``fti eval ... --shard i/n --jsonl F``) into one results file: the results an
+    unsharded ``fti eval`` of the same plan writes, but for when and where it ran."""
+    from fti import cli_args
+    from fti.evaluation import evaluate, sidecar, write_results
+    from fti.leaderboard import markdown_table
+    from fti.sweep import merged_runner, read_plan
+
+    plan = read_plan(args.shards)
+    out = Path(args.out)
+    cli_args.output_file("--out", out, suffix=".json",
+                         companions=[sidecar(out, "traces.npz"), sidecar(out, "episodes.csv")])
+    results, traces = evaluate(plan.controller, plan.suite, seeds=list(plan.seeds), progress=False,
+                               label=plan.label, runner=merged_runner(args.shards))
+    write_results(results, None if args.no_traces else traces, out)
+    print(markdown_table([results]))
+    print(f"wrote {out} ({len(args.shards)} shards)")
     return 0
 
 
@@ -330,11 +346,16 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--shard", help="i/n: run only jobs j with j %% n == i, into --jsonl (resumable; fti.sweep)")
     s.add_argument("--jsonl", help="the shard's per-episode JSON lines (appended as episodes finish)")
     s.add_argument("--executor", default="local", help="local or ray (RAY_ADDRESS, else a local Ray) for --shard")
-    s.add_argument("--merge", nargs="+", metavar="JSONL", help="score finished shards' JSONL files into --out")
     s.add_argument("--no-traces", action="store_true", help="keep no per-episode traces (no .traces NPZ)")
     s.add_argument("--out", help="results JSON path (default runs/results/<controller>__<suite>.json)")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_eval)
+
+    s = sub.add_parser("merge", help="score finished shards' JSONL files (fti eval --shard) into one results file")
+    s.add_argument("shards", nargs="+", metavar="JSONL", help="every shard's JSONL (each holds the plan)")
+    s.add_argument("--out", required=True, help="results JSON path")
+    s.add_argument("--no-traces", action="store_true", help="keep no per-episode traces (no .traces NPZ)")
+    s.set_defaults(func=cmd_merge)
 
     s = sub.add_parser("leaderboard", help="rank results files; write LEADERBOARD.md")
     s.add_argument("results", nargs="+", help="results JSON files or folders of them")

@@ -3,14 +3,17 @@ episodes finish, on this machine or on a Ray cluster, merged into the results an
 
     fti eval lee_buss:tuned --suite dev --shard 0/4 --jsonl runs/dev.0.jsonl [--executor ray] [--no-traces]
     ... (shards 1/4, 2/4, 3/4, anywhere) ...
-    fti eval lee_buss:tuned --suite dev --merge runs/dev.*.jsonl --out runs/results/dev.json
+    fti merge runs/dev.*.jsonl --out runs/results/dev.json
 
 A shard takes the jobs ``j`` of the plan (:func:`fti.evaluation.evaluate`'s job order) with
-``j % n == i``. Each finished episode appends one line ``{"job": j, "key": [controller, scenario,
+``j % n == i``. Its JSONL starts with one header line ``{"plan": ...}``: the runs (controller
+specs), the method label, the whole suite (every scenario's config) and the seeds, so that
+``fti merge`` needs nothing but the shards, and a shard resumed with another plan is refused.
+Each finished episode appends one line ``{"job": j, "key": [controller, scenario,
 seed], "record": ...}`` to the shard's JSONL (flushed and fsynced) and, unless ``--no-traces``,
 its trace to ``<jsonl>.traces/<j>.npz``; so an interrupted shard, run again with the same
 arguments, skips what it finished (a torn last line is dropped) and runs the rest. The merge
-checks that every job of the plan is there exactly once with its key, and builds the results
+checks that every shard holds the same plan and every job of it is there exactly once with its key, and builds the results
 with :func:`fti.evaluation.evaluate` itself, so they equal an unsharded run's but for the commit, the wall
 time, the date and the worker count (``tests/test_sweep.py``).
 
@@ -24,10 +27,13 @@ from __future__ import annotations
 
 import json
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from fti.suites import Suite
+from fti_env.scenario import Scenario
 from fti_env.validation import ConfigError, choice
 
 EXECUTORS = ("local", "ray")
@@ -45,17 +51,57 @@ def parse_shard(spec) -> tuple[int, int]:
     return i, n
 
 
+@dataclass(frozen=True)
+class Plan:
+    """What an evaluation plays: its runs (controller specs), the method label, the suite and the seeds."""
+
+    runs: tuple[str, ...]
+    label: str | None
+    suite: Suite
+    seeds: tuple[int, ...]
+
+    def jobs(self) -> list:
+        """The (spec, scenario config, seed) jobs in :func:`fti.evaluation.evaluate`'s order."""
+        from fti.evaluation import plan_jobs
+
+        return plan_jobs(self.controller, self.suite, list(self.seeds), self.label)[3]
+
+    @property
+    def controller(self) -> str | list[str]:
+        """What :func:`fti.evaluation.evaluate` takes: one spec, or the list of a method's runs."""
+        return self.runs[0] if len(self.runs) == 1 else list(self.runs)
+
+    def to_json(self) -> dict:
+        s = self.suite
+        return {"runs": list(self.runs), "label": self.label, "seeds": [int(x) for x in self.seeds],
+                "suite": {"name": s.name, "version": s.version, "description": s.description,
+                          "seeds": [int(x) for x in s.seeds], "scenarios": [sc.to_config() for sc in s.scenarios]}}
+
+    @classmethod
+    def from_json(cls, d: dict, where: str) -> "Plan":
+        try:
+            s = d["suite"]
+            suite = Suite(name=s["name"], version=int(s["version"]), description=s["description"],
+                          seeds=tuple(int(x) for x in s["seeds"]),
+                          scenarios=tuple(Scenario.from_config(c) for c in s["scenarios"]))
+            return cls(runs=tuple(d["runs"]), label=d["label"], suite=suite, seeds=tuple(int(x) for x in d["seeds"]))
+        except (KeyError, TypeError, ValueError) as exc:
+            raise ConfigError(f"{where}: the plan header is not a plan ({exc!r})") from None
+
+
 def _key(job) -> list:
     spec, cfg, seed = job
     return [spec, cfg.get("name"), int(seed)]
 
 
-def _read(path: Path, repair: bool = False) -> dict[int, dict]:
-    """The finished entries of one JSONL, by job; a torn last line (an interrupted write) is dropped."""
+def _read(path: Path, repair: bool = False) -> tuple[dict | None, dict[int, dict]]:
+    """(the plan header, the finished entries by job) of one JSONL; a torn last line (an interrupted write)
+    is dropped. A missing or empty file has neither."""
     out: dict[int, dict] = {}
     if not path.is_file():
-        return out
+        return None, out
     lines = path.read_text().splitlines(keepends=True)
+    header = None
     good = 0
     for n, line in enumerate(lines):
         try:
@@ -67,6 +113,10 @@ def _read(path: Path, repair: bool = False) -> dict[int, dict]:
                         fh.truncate(good)
                 break
             raise ConfigError(f"{path}: line {n + 1} is not JSON") from None
+        if n == 0 and isinstance(entry, dict) and set(entry) == {"plan"}:
+            header = entry["plan"]
+            good += len(line.encode())
+            continue
         try:
             job = int(entry["job"])
             entry["key"]
@@ -74,16 +124,18 @@ def _read(path: Path, repair: bool = False) -> dict[int, dict]:
             raise ConfigError(f"{path}: line {n + 1}: not a shard line (no integer 'job' and its 'key')") from None
         out[job] = entry
         good += len(line.encode())
-    return out
+    if out and header is None:
+        raise ConfigError(f"{path}: no plan header on its first line (written by an older fti?); run the shard again")
+    return header, out
 
 
 def _trace_dir(path: Path) -> Path:
     return path.with_name(path.name + ".traces")
 
 
-def run_shard(jobs: list, path, shard: str = "0/1", executor: str = "local", workers: int = 1,
+def run_shard(plan: Plan, path, shard: str = "0/1", executor: str = "local", workers: int = 1,
               traces: bool = True, progress: bool = False) -> int:
-    """Run shard ``i/n`` of ``jobs`` into the JSONL ``path`` (resuming it); returns the episodes run now."""
+    """Run shard ``i/n`` of ``plan`` into the JSONL ``path`` (resuming it); returns the episodes run now."""
     from tqdm import tqdm
 
     from fti.evaluation import run_one
@@ -91,7 +143,11 @@ def run_shard(jobs: list, path, shard: str = "0/1", executor: str = "local", wor
     i, n = parse_shard(shard)
     executor = choice("--executor", executor, EXECUTORS)
     path = Path(path)
-    done = _read(path, repair=True)
+    jobs = plan.jobs()
+    header, done = _read(path, repair=True)
+    if header is not None and header != _canonical(plan.to_json()):
+        raise ConfigError(f"{path}: holds a shard of another plan (controller, suite or seeds); "
+                          "give another --jsonl path")
     for j, entry in done.items():
         if j >= len(jobs) or entry["key"] != _key(jobs[j]):
             raise ConfigError(f"{path}: job {j} is {entry['key']}, not this plan's {_key(jobs[j]) if j < len(jobs) else None}"
@@ -103,6 +159,12 @@ def run_shard(jobs: list, path, shard: str = "0/1", executor: str = "local", wor
         _trace_dir(path).mkdir(parents=True, exist_ok=True)
     bar = tqdm(total=len(todo), disable=not progress, unit="ep", desc=f"shard {i}/{n}")
     with open(path, "a") as fh:
+        if header is None:
+            fh.seek(0)
+            fh.truncate()  # a torn header: start clean
+            fh.write(json.dumps({"plan": plan.to_json()}, allow_nan=False) + "\n")
+            fh.flush()
+
         def write(j: int, record: dict) -> None:
             trace = record.pop("trace")
             if traces:
@@ -170,33 +232,59 @@ def _probe(address: str, timeout_s: float = 5.0) -> None:
                           "start it with `ray start --head`, or unset RAY_ADDRESS for a local Ray") from None
 
 
+def _canonical(d: dict) -> dict:
+    """A plan's JSON as it reads back from a JSONL (tuples as lists)."""
+    return json.loads(json.dumps(d, allow_nan=False))
+
+
+def read_plan(paths) -> Plan:
+    """The plan of finished shards: every JSONL must hold the same one (merged by ``fti merge``)."""
+    paths = [Path(p) for p in paths]
+    if not paths:
+        raise ConfigError("merge: give the shards' JSONL files")
+    if len(set(p.resolve() for p in paths)) != len(paths):
+        raise ConfigError(f"merge: a shard is listed twice in {[str(p) for p in paths]}")
+    first = None
+    for p in paths:
+        if not p.is_file():
+            raise ConfigError(f"merge: {p} does not exist")
+        header, _ = _read(p)
+        if header is None:
+            raise ConfigError(f"merge: {p} has no plan header (an empty shard, or written by an older fti)")
+        if first is None:
+            first = (p, header)
+        elif header != first[1]:
+            raise ConfigError(f"merge: {p} and {first[0]} are shards of different plans (controller, suite or seeds)")
+    return Plan.from_json(first[1], str(first[0]))
+
+
 def merged_runner(paths):
     """A job runner for :func:`fti.evaluation.evaluate` that returns the records of finished shards instead of
     playing them; every job of the plan must be there once (traces ``None`` unless every episode kept one)."""
     paths = [Path(p) for p in paths]
     for p in paths:
         if not p.is_file():
-            raise ConfigError(f"--merge: {p} does not exist")
+            raise ConfigError(f"merge: {p} does not exist")
 
     def runner(jobs, **_ignored) -> list[dict]:
         entries: dict[int, tuple[Path, dict]] = {}
         for p in paths:
-            for j, entry in _read(p).items():
+            for j, entry in _read(p)[1].items():
                 if j in entries and entries[j][1]["record"] != entry["record"]:
-                    raise ConfigError(f"--merge: job {j} is in {entries[j][0]} and {p} with different results")
+                    raise ConfigError(f"merge: job {j} is in {entries[j][0]} and {p} with different results")
                 entries[j] = (p, entry)
         missing = [j for j in range(len(jobs)) if j not in entries]
         if missing:
-            raise ConfigError(f"--merge: {len(missing)} of {len(jobs)} episodes missing (jobs {missing[:10]}...); "
+            raise ConfigError(f"merge: {len(missing)} of {len(jobs)} episodes missing (jobs {missing[:10]}...); "
                               "run their shards (again) first")
         extra = sorted(set(entries) - set(range(len(jobs))))
         if extra:
-            raise ConfigError(f"--merge: jobs {extra[:10]} are not in this plan (another suite or seeds?)")
+            raise ConfigError(f"merge: jobs {extra[:10]} are not in this plan (another suite or seeds?)")
         records = []
         for j in range(len(jobs)):
             p, entry = entries[j]
             if entry["key"] != _key(jobs[j]):
-                raise ConfigError(f"--merge: {p} job {j} is {entry['key']}, not this plan's {_key(jobs[j])}")
+                raise ConfigError(f"merge: {p} job {j} is {entry['key']}, not this plan's {_key(jobs[j])}")
             rec = dict(entry["record"])
             npz = _trace_dir(p) / f"{j}.npz"
             rec["trace"] = dict(np.load(npz)) if npz.is_file() else None

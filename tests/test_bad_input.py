@@ -209,6 +209,6 @@ def test_merge_refuses_a_line_that_is_not_a_shard_entry(tmp_path, capsys):
 
     bad = tmp_path / "b.jsonl"
     bad.write_text('{"bad": 1}\n')
-    assert main(["eval", "lee_buss:tuned", "--suite", "paper", "--merge", str(bad),
-                 "--out", str(tmp_path / "m.json")]) == 2
+    assert main(["merge", str(bad), "--out", str(tmp_path / "m.json")]) == 2
     assert re.search(r"line 1: not a shard line", capsys.readouterr().err)
+    assert not (tmp_path / "m.json").exists()

@@ -5,9 +5,9 @@ import json
 import numpy as np
 import pytest
 
-from fti.evaluation import evaluate, plan_jobs
+from fti.evaluation import evaluate
 from fti.suites import Suite
-from fti.sweep import merged_runner, parse_shard, run_shard
+from fti.sweep import Plan, merged_runner, parse_shard, read_plan, run_shard
 from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
 from fti_env.validation import ConfigError
@@ -25,20 +25,29 @@ def _suite():
     return Suite(name="sweep-test", version=1, scenarios=tuple(scs), seeds=(0, 1))
 
 
+def _plan(spec="lee_buss:tuned", suite=None):
+    suite = suite or _suite()
+    return Plan(runs=(spec,), label=None, suite=suite, seeds=suite.seeds)
+
+
 def test_interrupted_shards_resume_and_merge_to_the_unsharded_results(tmp_path):
     suite = _suite()
     ref, ref_traces = evaluate("lee_buss:tuned", suite, progress=False)
-    jobs = plan_jobs("lee_buss:tuned", suite)[3]
-    assert len(jobs) == 4
+    plan = _plan(suite=suite)
+    assert len(plan.jobs()) == 4
     a, b = tmp_path / "s0.jsonl", tmp_path / "s1.jsonl"
-    assert run_shard(jobs, a, "0/2") == 2
+    assert run_shard(plan, a, "0/2") == 2
     # shard 1 interrupted during its second episode's line (a torn tail): it resumes with that one
-    assert run_shard(jobs, b, "1/2") == 2
+    assert run_shard(plan, b, "1/2") == 2
     lines = b.read_text().splitlines(keepends=True)
-    b.write_text(lines[0] + lines[1][: len(lines[1]) // 2])
-    assert run_shard(jobs, b, "1/2") == 1
-    assert run_shard(jobs, a, "0/2") == 0  # nothing left
-    merged, traces = evaluate("lee_buss:tuned", suite, progress=False, runner=merged_runner([a, b]))
+    assert len(lines) == 3 and json.loads(lines[0]) == {"plan": plan.to_json()}  # the header, then 2 episodes
+    b.write_text(lines[0] + lines[1] + lines[2][: len(lines[2]) // 2])
+    assert run_shard(plan, b, "1/2") == 1
+    assert run_shard(plan, a, "0/2") == 0  # nothing left
+    back = read_plan([a, b])  # the plan read back from the shards alone
+    assert back.jobs() == plan.jobs() and back.suite == suite
+    merged, traces = evaluate(back.controller, back.suite, seeds=list(back.seeds), progress=False,
+                              runner=merged_runner([a, b]))
     for key in VOLATILE:
         merged.pop(key), ref.pop(key)
     assert json.dumps(merged, sort_keys=True) == json.dumps(ref, sort_keys=True)
@@ -51,22 +60,33 @@ def test_bad_input(tmp_path):
         with pytest.raises(ConfigError, match="--shard"):
             parse_shard(spec)
     suite = _suite()
-    jobs = plan_jobs("lee_buss:tuned", suite)[3]
+    plan = _plan(suite=suite)
     path = tmp_path / "s.jsonl"
-    run_shard(jobs, path, "0/4", traces=False)
-    with pytest.raises(ConfigError, match="not this plan"):  # a JSONL of another plan
-        run_shard(plan_jobs("seraji_colbaugh:tuned", suite)[3], path, "0/4")
+    run_shard(plan, path, "0/4", traces=False)
+    with pytest.raises(ConfigError, match="another plan"):  # a JSONL of another plan
+        run_shard(_plan("seraji_colbaugh:tuned", suite), path, "0/4")
     with pytest.raises(ConfigError, match="missing"):
         evaluate("lee_buss:tuned", suite, progress=False, runner=merged_runner([path]))
     with pytest.raises(ConfigError, match="executor"):
-        run_shard(jobs, path, "0/4", executor="dask")
+        run_shard(plan, path, "0/4", executor="dask")
+    other = tmp_path / "other.jsonl"
+    run_shard(_plan("seraji_colbaugh:tuned", suite), other, "0/4", traces=False)
+    with pytest.raises(ConfigError, match="different plans"):
+        read_plan([path, other])
+    with pytest.raises(ConfigError, match="twice"):
+        read_plan([path, path])
+    with pytest.raises(ConfigError, match="does not exist"):
+        read_plan([tmp_path / "nope.jsonl"])
+    headless = tmp_path / "old.jsonl"  # a shard of an older fti: episode lines without the plan header
+    headless.write_text("".join(path.read_text().splitlines(keepends=True)[1:]))
+    with pytest.raises(ConfigError, match="plan header"):
+        read_plan([headless])
 
 
 def test_a_ray_address_that_does_not_answer_is_refused_before_any_episode(tmp_path, monkeypatch):
     monkeypatch.setenv("RAY_ADDRESS", "127.0.0.1:1")
-    jobs = plan_jobs("lee_buss:tuned", _suite())[3]
     with pytest.raises(ConfigError, match="does not answer"):
-        run_shard(jobs, tmp_path / "r.jsonl", "0/1", executor="ray")
+        run_shard(_plan(), tmp_path / "r.jsonl", "0/1", executor="ray")
     assert list(tmp_path.iterdir()) == []  # nothing written
 
 
@@ -84,7 +104,7 @@ def test_cli_shards_and_merge(tmp_path):
     for i in range(2):
         assert main([*common, "--shard", f"{i}/2", "--jsonl", str(tmp_path / f"s{i}.jsonl"), "--no-traces"]) == 0
     out = tmp_path / "merged.json"
-    assert main([*common, "--merge", str(tmp_path / "s0.jsonl"), str(tmp_path / "s1.jsonl"), "--out", str(out),
+    assert main(["merge", str(tmp_path / "s0.jsonl"), str(tmp_path / "s1.jsonl"), "--out", str(out),
                  "--no-traces"]) == 0
     ref = tmp_path / "ref.json"
     assert main([*common, "--out", str(ref), "--no-traces"]) == 0
@@ -98,8 +118,8 @@ def test_cli_shards_and_merge(tmp_path):
 def test_ray_shard_merges_to_the_local_results(tmp_path):
     suite = _suite()
     ref, _ = evaluate("lee_buss:tuned", suite, progress=False)
-    jobs = plan_jobs("lee_buss:tuned", suite)[3]
-    assert run_shard(jobs, tmp_path / "r.jsonl", "0/1", executor="ray", workers=2) == len(jobs)
+    plan = _plan(suite=suite)
+    assert run_shard(plan, tmp_path / "r.jsonl", "0/1", executor="ray", workers=2) == len(plan.jobs())
     merged, _ = evaluate("lee_buss:tuned", suite, progress=False, runner=merged_runner([tmp_path / "r.jsonl"]))
     for key in VOLATILE:
         merged.pop(key), ref.pop(key)
