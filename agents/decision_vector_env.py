@@ -26,6 +26,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
+from agents.batched_laws import py_min
 from agents.decision_env import WORST_DECISION_REWARD
 from fti_env.safety import SAFETY_FACTOR
 from fti_env.validation import ConfigError, as_int
@@ -37,7 +38,7 @@ class DecisionVectorEnv(VectorEnv):
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
 
-    def __init__(self, num_envs: int, make_schedule: Callable[[], Any], scenario: Any = "random/train",
+    def __init__(self, num_envs: int, make_schedules: Callable[[int], Any], scenario: Any = "random/train",
                  randomize: dict | None = None, render_mode: str | None = None, nthread: int = 1):
         n = self.num_envs = as_int("num_envs", num_envs, low=1)
         if randomize:
@@ -46,18 +47,18 @@ class DecisionVectorEnv(VectorEnv):
         if render_mode is not None:
             raise ConfigError(f"render_mode: the vector env does not render, got {render_mode!r}")
         self.render_mode = None
+        self.schedule = make_schedules(n)  # validates its arguments before the plant is built
         self.plant = ForceTrackingVectorEnv(n, scenario=scenario, nthread=nthread)
-        self.schedules = [make_schedule() for _ in range(n)]
-        s0 = self.schedules[0]
-        self.n_inner = s0.n
-        self.single_action_space = spaces.Box(-1.0, 1.0, shape=s0.action_shape, dtype=np.float32)
-        self.single_observation_space = spaces.Box(-np.inf, np.inf, shape=s0.observation_shape, dtype=np.float32)
+        s = self.schedule
+        self.n_inner = s.n
+        self.single_action_space = spaces.Box(-1.0, 1.0, shape=s.action_shape, dtype=np.float32)
+        self.single_observation_space = spaces.Box(-np.inf, np.inf, shape=s.observation_shape, dtype=np.float32)
         self.action_space = batch_space(self.single_action_space, n)
         self.observation_space = batch_space(self.single_observation_space, n)
         self._rngs: list = [None] * n
         self._seeds: list = [None] * n
         self._obs = None  # the plant's last observation per sub-env
-        self._features = np.zeros((n, *s0.observation_shape), np.float32)
+        self._features = np.zeros((n, *s.observation_shape), np.float32)
         self._had_contact = np.zeros(n, bool)
         self._left = np.zeros(n, np.int64)
         self._autoreset = np.zeros(n, bool)
@@ -82,7 +83,8 @@ class DecisionVectorEnv(VectorEnv):
     def _reset(self, mask: np.ndarray, seeds: list) -> dict:
         """DecisionEnv.reset for the sub-envs in ``mask``: the plant reseeded from each one's generator."""
         inner = [None] * self.num_envs
-        for i in np.flatnonzero(mask):
+        ids = np.flatnonzero(mask)
+        for i in ids:
             if seeds[i] is not None:
                 self._rngs[i], self._seeds[i] = seeding.np_random(int(seeds[i]))
             elif self._rngs[i] is None:
@@ -91,10 +93,9 @@ class DecisionVectorEnv(VectorEnv):
         obs, info = self.plant.reset(seed=inner, options={"reset_mask": mask})
         self._obs = obs if self._obs is None else np.where(mask[:, None], obs, self._obs)
         p = self.plant
-        for i in np.flatnonzero(mask):
-            self._features[i] = self.schedules[i].reset(obs[i], p.period_s, p.x_dc_scale_m)
-            self._had_contact[i] = False
-            self._left[i] = math.ceil(p.scenarios[i].n_control_steps / self.n_inner)
+        self._features[ids] = self.schedule.reset(ids, obs[ids], p.period_s, p.x_dc_scale_m)
+        self._had_contact[ids] = False
+        self._left[ids] = [math.ceil(p.scenarios[i].n_control_steps / self.n_inner) for i in ids]
         self._autoreset[mask] = False
         return info
 
@@ -106,80 +107,96 @@ class DecisionVectorEnv(VectorEnv):
         if a.shape != (n, *self.single_action_space.shape) or not np.all(np.isfinite(a)):
             raise ValueError(f"actions: expected {n} rows of {self.single_action_space.shape[0]} finite numbers, "
                              f"got {np.shape(actions)}")
+        sched = self.schedule
         resetting = self._autoreset.copy()
-        rewards = np.zeros(n)
         terminated = np.zeros(n, bool)
         truncated = np.zeros(n, bool)
         track, safety, contact, count = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n, np.int64)
         final: dict[str, np.ndarray] = {}
         if resetting.any():
-            reset_info = self._reset(resetting, [None] * n)
-            final.update(reset_info)
+            final.update(self._reset(resetting, [None] * n))
         live = ~resetting
-        for i in np.flatnonzero(live):
-            self.schedules[i].decide(a[i])
+        stepped = np.flatnonzero(live)
+        if len(stepped):
+            sched.decide(stepped, a[stepped])
         plant_actions = np.zeros((n, 1), np.float32)
         obs = self._obs
-        while live.any():
-            for i in np.flatnonzero(live):
-                plant_actions[i] = self.schedules[i].act(obs[i])
+        ids = stepped
+        while len(ids):
+            plant_actions[ids, 0] = sched.act(ids, obs[ids])
             obs_p, _, term, trunc, info = self.plant.step_some(plant_actions, live)
-            for i in np.flatnonzero(live):
-                self.schedules[i].observe(obs_p[i])
-                count[i] += 1
-                f, f_d = float(info["f_true_n"][i]), float(info["f_d_n"][i])
-                track[i] -= min(abs(f_d - f) / f_d, 2.0)
-                safety[i] -= float(f > SAFETY_FACTOR * f_d)
-                if f > 0:
-                    self._had_contact[i] = True
-                elif self._had_contact[i]:
-                    contact[i] -= 1.0
+            sched.observe(ids, obs_p[ids])
+            count[ids] += 1
+            # DecisionEnv.step's reward terms, each sub-env's in the scalar code's order
+            f, f_d = info["f_true_n"][ids], info["f_d_n"][ids]
+            track[ids] -= py_min(np.abs(f_d - f) / f_d, 2.0)
+            safety[ids] -= (f > SAFETY_FACTOR * f_d).astype(np.float64)
+            touching = f > 0
+            lost = ~touching & self._had_contact[ids]
+            contact[ids] = np.where(lost, contact[ids] - 1.0, contact[ids])
+            self._had_contact[ids] |= touching
             ended = live & (term | trunc)
             terminated |= live & term
             truncated |= live & trunc
-            done_window = live & (count >= self.n_inner)
-            stop = ended | done_window
-            for key, value in info.items():  # the step info of each sub-env's last control step
-                if key.startswith("_"):
-                    continue
-                mask = info["_" + key] & stop
-                if not mask.any():
-                    continue
-                if key not in final:
-                    final[key] = np.zeros(n, dtype=value.dtype) if value.dtype != object else \
-                        np.full(n, None, dtype=object)
-                    final["_" + key] = np.zeros(n, bool)
-                final[key][mask] = value[mask]
-                final["_" + key] = final["_" + key] | mask
-            obs = np.where(live[:, None], obs_p, obs)
+            stop = ended | (live & (count >= self.n_inner))
+            if stop.any():
+                self._keep_last_info(final, info, stop)
+            obs = obs_p if live.all() else np.where(live[:, None], obs_p, obs)
             live &= ~stop
+            ids = np.flatnonzero(live)
         self._obs = obs
-        stepped = ~resetting
         self._left[stepped] -= 1
         per = np.maximum(count, 1)
-        terms = {"reward_tracking": np.where(stepped, track / per, 0.0),
-                 "reward_safety": np.where(stepped, safety / per, 0.0),
-                 "reward_contact": np.where(stepped, contact / per, 0.0),
-                 "reward_terminal": np.where(terminated, -WORST_DECISION_REWARD * np.maximum(self._left, 0), 0.0)}
-        for i in np.flatnonzero(stepped):
-            rewards[i] = sum(terms[k][i] for k in ("reward_tracking", "reward_safety", "reward_contact",
-                                                      "reward_terminal"))
-            self._features[i] = self.schedules[i].features()
-            for key, value in self.schedules[i].trace().items():
+        was_stepped = ~resetting
+        terms = {"reward_tracking": np.where(was_stepped, track / per, 0.0),
+                 "reward_safety": np.where(was_stepped, safety / per, 0.0),
+                 "reward_contact": np.where(was_stepped, contact / per, 0.0),
+                 "reward_terminal": np.where(terminated, self._terminal_reward(np.maximum(self._left, 0)), 0.0)}
+        rewards = np.where(was_stepped, 0.0 + terms["reward_tracking"] + terms["reward_safety"]
+                           + terms["reward_contact"] + terms["reward_terminal"], 0.0)
+        if len(stepped):
+            self._features[stepped] = sched.features(stepped)
+            extra = self._step_info(stepped)
+            for key, value in extra.items():
                 if key not in final:
-                    final[key] = np.zeros(n)
+                    final[key] = np.zeros(n, dtype=np.asarray(value).dtype)
                     final["_" + key] = np.zeros(n, bool)
-                final[key][i] = value
-                final["_" + key][i] = True
+                final[key][stepped] = value
+                final["_" + key] = final["_" + key] | was_stepped
         for key, value in terms.items():  # beside a resetting sub-env's reset info (which has reward_terminal)
             if key in final:
-                final[key] = np.where(stepped, value, final[key])
-                final["_" + key] = stepped | final["_" + key]
+                final[key] = np.where(was_stepped, value, final[key])
+                final["_" + key] = was_stepped | final["_" + key]
             else:
                 final[key] = value
-                final["_" + key] = stepped.copy()
+                final["_" + key] = was_stepped.copy()
         self._autoreset = terminated | truncated
         return self._features.copy(), rewards, terminated, truncated, final
+
+    @staticmethod
+    def _keep_last_info(final: dict, info: dict, stop: np.ndarray) -> None:
+        """The plant's step info of the sub-envs in ``stop`` (each one's last control step of this decision)."""
+        n = len(stop)
+        for key, value in info.items():
+            if key.startswith("_"):
+                continue
+            mask = info["_" + key] & stop
+            if not mask.any():
+                continue
+            if key not in final:
+                final[key] = np.zeros(n, dtype=value.dtype) if value.dtype != object else \
+                    np.full(n, None, dtype=object)
+                final["_" + key] = np.zeros(n, bool)
+            final[key][mask] = value[mask]
+            final["_" + key] = final["_" + key] | mask
+
+    def _terminal_reward(self, decisions_left: np.ndarray) -> np.ndarray:
+        """DecisionEnv._terminal_reward: the worst the decisions left could have earned."""
+        return -WORST_DECISION_REWARD * decisions_left
+
+    def _step_info(self, ids: np.ndarray) -> dict:
+        """What a step adds to ``info`` for the sub-envs ``ids`` (DecisionEnv._step_info): the schedule's trace."""
+        return self.schedule.trace(ids)
 
     @property
     def np_random_seed(self) -> tuple:
@@ -192,18 +209,20 @@ class DecisionVectorEnv(VectorEnv):
 def gain_tuning_v1(num_envs: int, scenario: Any = "random/train", control_steps_per_decision: int = 10,
                    randomize: dict | None = None, render_mode: str | None = None) -> DecisionVectorEnv:
     """``FTI/GainTuning-v1``'s vector_entry_point."""
-    from agents.gain_tuning_v1 import GainSchedulerV1
+    from agents.batched_schedules import BatchedGainSchedulerV1
 
-    n = as_int("control_steps_per_decision", control_steps_per_decision, low=1)
-    return DecisionVectorEnv(num_envs, lambda: GainSchedulerV1(n), scenario, randomize, render_mode)
+    return DecisionVectorEnv(num_envs, lambda n: BatchedGainSchedulerV1(n, control_steps_per_decision), scenario,
+                             randomize, render_mode)
 
 
 def residual_v0(num_envs: int, scenario: Any = "random/train", base: str | None = None,
                 max_correction_m: float = 0.0005, control_steps_per_decision: int = 5,
                 randomize: dict | None = None, render_mode: str | None = None) -> DecisionVectorEnv:
     """``FTI/Residual-v0``'s vector_entry_point."""
+    from agents.batched_schedules import residual
     from agents.residual_v0 import DEFAULT_BASE, ResidualSchedule
 
     b = DEFAULT_BASE if base is None else base
-    return DecisionVectorEnv(num_envs, lambda: ResidualSchedule(b, max_correction_m, control_steps_per_decision),
-                             scenario, randomize, render_mode)
+    return DecisionVectorEnv(num_envs, lambda n: residual(
+        n, lambda: ResidualSchedule(b, max_correction_m, control_steps_per_decision)), scenario, randomize,
+        render_mode)

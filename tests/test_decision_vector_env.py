@@ -23,10 +23,15 @@ def _short_family():
 SHORT_FAMILY = _short_family()
 
 
-@pytest.mark.parametrize("env_id, kwargs", [("FTI/GainTuning-v1", {"control_steps_per_decision": 10}),
-                                            ("FTI/Residual-v0", {})])
+@pytest.mark.parametrize("env_id, kwargs", [
+    ("FTI/GainTuning-v1", {"control_steps_per_decision": 10}),
+    ("FTI/GainTuning-v1", {"control_steps_per_decision": 7}),  # the last window of an episode is cut short
+    ("FTI/Residual-v0", {}),  # seraji_colbaugh:tuned (batched)
+    ("FTI/Residual-v0", {"base": "lee_buss:tuned", "control_steps_per_decision": 4}),  # batched
+    ("FTI/Residual-v0", {"base": "admittance_pi:tuned"}),  # no batched form: one scalar schedule per sub-env
+])
 def test_sub_envs_equal_single_decision_envs(env_id, kwargs):
-    n, seed = 3, 9
+    n, seed = 4, 9
     venv = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", scenario=SHORT_FAMILY,
                         **kwargs)
     envs = [gym.make(env_id, scenario=SHORT_FAMILY, **kwargs).unwrapped for _ in range(n)]
@@ -57,6 +62,41 @@ def test_sub_envs_equal_single_decision_envs(env_id, kwargs):
                 assert iv[f"_{key}"][i], f"{where}: {key} unset"
                 assert np.array_equal(iv[key][i], value), f"{where}: {key} {iv[key][i]} != {value}"
     assert ends >= n
+
+
+@pytest.mark.parametrize("spec", ["lee_buss:tuned", "seraji_colbaugh:tuned", "seraji_colbaugh:default"])
+def test_batched_laws_equal_the_scalar_laws(spec):
+    """agents.batched_laws on the observations of N single envs each run by its scalar law: the same actions and
+    trace values at every control step (the scalar law is the reference; sub-envs end at different steps)."""
+    from agents.batched_laws import batched_law
+    from baselines.registry import make_controller
+
+    n = 4
+    envs = [gym.make("FTI/ForceTracking-v0", scenario=SHORT_FAMILY).unwrapped for _ in range(n)]
+    laws = [make_controller(spec) for _ in range(n)]
+    batched = batched_law(make_controller(spec), n)
+    obs = np.stack([e.reset(seed=3 + i)[0] for i, e in enumerate(envs)])
+    for law, e in zip(laws, envs):
+        law.reset(e.dt, e.x_dc_scale_m)
+    batched.reset(np.arange(n), envs[0].dt, envs[0].x_dc_scale_m)
+    live = np.ones(n, bool)
+    rng = np.random.default_rng(2)
+    for t in range(200):
+        ids = np.flatnonzero(live)
+        if not len(ids):
+            break
+        got = batched.act(ids, obs[ids])
+        traces = batched.trace(ids)
+        for j, i in enumerate(ids):
+            want = laws[i].act(obs[i])
+            assert got[j] == want[0] and got.dtype == want.dtype, (t, i)
+            for key, value in laws[i].trace().items():
+                assert np.array_equal(traces[key][j], value, equal_nan=True), (t, i, key)
+            # a jitter on the plant's action, so the sub-envs part and some end early
+            o, _, term, trunc, _ = envs[i].step(np.clip(want + rng.normal(0.0, 0.002), -1, 1).astype(np.float32))
+            obs[i] = o
+            live[i] = not (term or trunc)
+    assert batched_law(make_controller("admittance_pi:tuned"), n) is None
 
 
 def test_refused_before_any_work():

@@ -1,0 +1,222 @@
+"""Classical laws for N sub-envs at once, bit for bit the scalar laws of :mod:`baselines`.
+
+The decision vector env (:mod:`agents.decision_vector_env`) runs one law per
+sub-env at every control step; a Python object per sub-env costs more than the
+batched plant's step. :class:`BatchedLeeBuss` (:class:`baselines.lee_buss.LeeBuss`)
+and :class:`BatchedSerajiColbaugh` (:class:`baselines.seraji_colbaugh.SerajiColbaugh`)
+hold each law's state as arrays over the sub-envs and do the scalar law's
+arithmetic elementwise, in the scalar code's order, so each row gets the same
+IEEE doubles (``tests/test_decision_vector_env.py`` checks it against the single
+envs). Where the scalar code uses Python's ``min``/``max`` (NaN and ties resolve
+by argument order, not as ``np.minimum``) :func:`py_min`/:func:`py_max` follow it;
+transcendental calls stay per element through the scalar code's own function
+(``np.expm1`` on a scalar), once per decision; small matrix products use the
+same numpy (BLAS) kernels stacked.
+
+Methods take ``ids`` (the sub-envs, an index array) and the rows of those
+sub-envs; :func:`batched_law` gives the batched form of a law or None (the caller
+then keeps one scalar law per sub-env).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from baselines.controller import Controller
+from baselines.impedance_filter import ImpedanceFilter
+from baselines.lee_buss import K_GUARD_M, LeeBuss, LeeBussGains
+from baselines.seraji_colbaugh import SerajiColbaugh
+from fti_env.observation import IDX
+
+_F, _FD, _E, _DE, _X, _XD = (IDX[k] for k in ("f_n", "f_d_n", "e_f_n", "de_f_dt_n_per_s", "x_m", "x_d_m"))
+
+
+def py_max(a, b):
+    """Python's ``max(a, b)`` elementwise: ``b`` where ``b > a``, else ``a`` (so NaN in ``a`` stays)."""
+    return np.where(b > a, b, a)
+
+
+def py_min(a, b):
+    """Python's ``min(a, b)`` elementwise: ``b`` where ``b < a``, else ``a``."""
+    return np.where(b < a, b, a)
+
+
+def unit_action(x_dc_m: np.ndarray, x_dc_scale_m: float) -> np.ndarray:
+    """:meth:`baselines.controller.Controller.act`'s ``min(1.0, max(-1.0, x_dc / scale))`` as float32
+    (NaN gives -1, as there)."""
+    return py_min(1.0, py_max(-1.0, x_dc_m / x_dc_scale_m)).astype(np.float32)
+
+
+def _obs64(obs: np.ndarray, idx: int) -> np.ndarray:
+    """``obs_value``: one field of each row as float64."""
+    return obs[:, idx].astype(np.float64)
+
+
+class BatchedLeeBuss:
+    """:class:`baselines.lee_buss.LeeBuss` (ZOH filter) over ``num_envs`` sub-envs; gains per sub-env."""
+
+    def __init__(self, num_envs: int, m_kg: float, k0_n_per_m: float):
+        n = num_envs
+        self.m_kg, self.k0_n_per_m = m_kg, k0_n_per_m
+        self.dt_s, self.x_dc_scale_m = math.nan, 0.2
+        z = lambda: np.zeros(n)  # noqa: E731
+        self.k_f, self.k_v_s, self.b_n_s_per_m = z(), z(), z()
+        self.p01, self.p11, self.g0, self.g1 = z(), z(), z(), z()  # Phi = [[1, p01], [0, p11]], Gamma = [g0, g1]
+        self.fx, self.fv = z(), z()  # the filter state
+        self.x_dc, self.alpha = z(), z()
+        self.k_t = np.full(n, math.nan)
+        self.started = np.zeros(n, bool)
+
+    def set_gains(self, ids: np.ndarray, k_f, k_v_s, b_n_s_per_m) -> None:
+        """:meth:`LeeBuss.set_gains` (the filter state kept): the k = 0 ZOH filter's closed form of
+        :class:`baselines.impedance_filter.ImpedanceFilter` for each sub-env's b."""
+        b = np.asarray(b_n_s_per_m, np.float64) + np.zeros(len(ids))
+        a = b / self.m_kg
+        q = -np.array([np.expm1(u) for u in -a * self.dt_s])  # the scalar filter's np.expm1 on each
+        self.k_f[ids], self.k_v_s[ids], self.b_n_s_per_m[ids] = k_f, k_v_s, b
+        self.p01[ids], self.p11[ids] = q / a, 1.0 - q
+        self.g0[ids], self.g1[ids] = (self.dt_s - q / a) / b, q / b
+
+    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float, k_f, k_v_s, b_n_s_per_m) -> None:
+        """:meth:`Controller.reset` with these gains: the filter at rest at 0 until the first step."""
+        self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
+        self.fx[ids] = self.fv[ids] = self.x_dc[ids] = self.alpha[ids] = 0.0
+        self.k_t[ids] = math.nan
+        self.started[ids] = False
+        self.set_gains(ids, k_f, k_v_s, b_n_s_per_m)
+
+    def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """:meth:`LeeBuss.compute_x_dc` (sets ``x_dc``); returns :meth:`Controller.act`'s action."""
+        first = ~self.started[ids]
+        if first.any():  # _start_filter_at_tool
+            j = ids[first]
+            self.fx[j] = _obs64(obs[first], _XD) - _obs64(obs[first], _X)
+            self.fv[j] = 0.0
+            self.started[j] = True
+        f = _obs64(obs, _F)
+        alpha = self.k_f[ids] * _obs64(obs, _E) + self.k_v_s[ids] * _obs64(obs, _DE)
+        k_x_dc = self.k0_n_per_m * alpha
+        w = f - k_x_dc
+        x, v = self.fx[ids], self.fv[ids]
+        x_new = 1.0 * x + self.p01[ids] * v + self.g0[ids] * w  # ImpedanceFilter.step, zoh
+        self.fv[ids] = 0.0 * x + self.p11[ids] * v + self.g1[ids] * w
+        self.fx[ids] = x_new
+        with np.errstate(divide="ignore", invalid="ignore"):
+            self.k_t[ids] = np.where(np.abs(x_new) > K_GUARD_M, k_x_dc / x_new, math.nan)
+        self.alpha[ids] = alpha
+        self.x_dc[ids] = x_new
+        return unit_action(x_new, self.x_dc_scale_m)
+
+    def trace(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        return {"x_dc_m": self.x_dc[ids], "k_t_n_per_m": self.k_t[ids], "alpha": self.alpha[ids]}
+
+
+class FixedLeeBuss(BatchedLeeBuss):
+    """A preset :class:`LeeBuss` (one gain set for every sub-env), e.g. a residual policy's base."""
+
+    def __init__(self, num_envs: int, gains: LeeBussGains):
+        super().__init__(num_envs, gains.m_kg, gains.k0_n_per_m)
+        self.gains = gains
+
+    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:  # type: ignore[override]
+        g = self.gains
+        super().reset(ids, dt_s, x_dc_scale_m, g.k_f, g.k_v_s, g.b_n_s_per_m)
+
+
+class BatchedSerajiColbaugh:
+    """:class:`baselines.seraji_colbaugh.SerajiColbaugh` (ZOH filter) over ``num_envs`` sub-envs, one gain set.
+
+    The RLS's ``P @ phi`` runs as numpy's stacked ``matmul`` (the same BLAS matrix-vector kernel per
+    sub-env as the scalar 2x2 product), ``phi @ v`` likewise stacked."""
+
+    def __init__(self, num_envs: int, gains):
+        n = num_envs
+        self.gains = g = gains
+        self.dt_s, self.x_dc_scale_m = math.nan, 0.2
+        self.p0_diag = np.array([g.sigma_k0_n_per_m**2, g.sigma_c0_n**2])
+        self.sigma_f2 = g.sigma_f_n**2
+        self.P = np.zeros((n, 2, 2))
+        self.theta = np.zeros((n, 2))
+        self.x0 = np.full(n, math.nan)
+        self.x_r = np.full(n, math.nan)
+        self.fx, self.fv = np.zeros(n), np.zeros(n)
+        self.x_dc = np.zeros(n)
+        self._filter = None
+
+    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:
+        g = self.gains
+        if self._filter is None or dt_s != self.dt_s:
+            self._filter = ImpedanceFilter(g.m_kg, g.b_n_s_per_m, g.k_n_per_m, float(dt_s), g.discretization)
+            self.Q = float(dt_s) * np.diag([g.q_k_n_per_m_sqrt_s**2, g.q_c_n_sqrt_s**2])
+        self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
+        self.P[ids] = np.diag(self.p0_diag)
+        self.theta[ids] = (g.k_e0_n_per_m, 0.0)
+        self.x0[ids] = self.x_r[ids] = math.nan
+        self.fx[ids] = self.fv[ids] = self.x_dc[ids] = 0.0
+
+    def _rls_update(self, ids: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
+        g = self.gains
+        phi = np.stack([x - self.x0[ids], np.ones(len(ids))], axis=1)
+        P = self.P[ids]
+        p_phi = np.matmul(P, phi[:, :, None])[:, :, 0]
+        gain = p_phi / (self.sigma_f2 + np.matmul(phi[:, None, :], p_phi[:, :, None])[:, 0, 0])[:, None]
+        theta = self.theta[ids]
+        theta = theta + gain * (f - np.matmul(phi[:, None, :], theta[:, :, None])[:, 0, 0])[:, None]
+        P = P - gain[:, :, None] * p_phi[:, None, :] + self.Q
+        scale = np.max(np.diagonal(P, axis1=1, axis2=2) / self.p0_diag, axis=1)
+        big = scale > 1.0
+        P[big] /= scale[big, None, None]
+        theta[:, 0] = py_max(theta[:, 0], g.k_e_min_n_per_m)
+        self.P[ids], self.theta[ids] = P, theta
+
+    def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """:meth:`SerajiColbaugh.compute_x_dc` (sets ``x_dc``); returns :meth:`Controller.act`'s action."""
+        g = self.gains
+        x, f = _obs64(obs, _X), _obs64(obs, _F)
+        first = np.isnan(self.x0[ids])
+        if first.any():
+            j = ids[first]
+            self.x0[j] = x[first]
+            self.theta[j, 1] = f[first]
+        later = ~first
+        rls = later & (f > g.f_contact_n)
+        if rls.any():
+            self._rls_update(ids[rls], x[rls], f[rls])
+        free = later & ~rls
+        if free.any():
+            j = ids[free]
+            th = self.theta[j]
+            out = x[free] > self.x0[j] - th[:, 1] / th[:, 0]
+            if out.any():
+                jj = j[out]
+                self.theta[jj, 1] = self.theta[jj, 0] * (self.x0[jj] - x[free][out])
+        th = self.theta[ids]
+        x_r = (self.x0[ids] - th[:, 1] / th[:, 0]) + _obs64(obs, _FD) / th[:, 0]
+        self.x_r[ids] = x_r
+        p, gm = self._filter.phi, self._filter.gamma
+        w = _obs64(obs, _E)
+        ex, ev = self.fx[ids], self.fv[ids]
+        e = p[0, 0] * ex + p[0, 1] * ev + gm[0] * w  # ImpedanceFilter.step, zoh
+        self.fv[ids] = p[1, 0] * ex + p[1, 1] * ev + gm[1] * w
+        self.fx[ids] = e
+        x_dc = _obs64(obs, _XD) - (x_r + e)
+        self.x_dc[ids] = x_dc
+        return unit_action(x_dc, self.x_dc_scale_m)
+
+    def trace(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        """:meth:`SerajiColbaugh.trace`."""
+        th = self.theta[ids]
+        return {"x_dc_m": self.x_dc[ids], "k_e_hat_n_per_m": th[:, 0], "x_e_hat_m": self.x0[ids] - th[:, 1] / th[:, 0],
+                "x_r_m": self.x_r[ids], "e_m": self.fx[ids]}
+
+
+def batched_law(controller: Controller, num_envs: int):
+    """The batched form of a preset law (``FixedLeeBuss``, ``BatchedSerajiColbaugh``), or None where there is
+    none (another law, or a non-ZOH filter): the caller then runs one scalar law per sub-env."""
+    if type(controller) is LeeBuss and controller.gains.discretization == "zoh":
+        return FixedLeeBuss(num_envs, controller.gains)
+    if type(controller) is SerajiColbaugh and controller.gains.discretization == "zoh":
+        return BatchedSerajiColbaugh(num_envs, controller.gains)
+    return None

@@ -1,0 +1,317 @@
+"""The agents' schedules for N sub-envs at once: what :mod:`agents.decision_vector_env` runs at every control step.
+
+A schedule (:class:`agents.gain_schedule.GainScheduler`, its v1
+:class:`agents.gain_tuning_v1.GainSchedulerV1`, :class:`agents.residual_v0.ResidualSchedule`)
+is the law a policy acts through and the features it sees. The batched forms here
+keep the same state as arrays over the sub-envs and do the scalar code's
+arithmetic elementwise in its order (:mod:`agents.batched_laws`), so sub-env i
+gets the scalar schedule's numbers bit for bit (``tests/test_decision_vector_env.py``).
+What runs once per decision per sub-env (the action's gains: ``10 ** x``,
+``np.expm1``) goes through the scalar code itself.
+
+Every batched schedule has the scalar one's methods over sub-envs ``ids`` (an
+index array) and their rows: ``reset(ids, obs, dt_s, x_dc_scale_m) -> features``,
+``decide(ids, actions)``, ``act(ids, obs) -> plant actions`` (float32, one per
+sub-env), ``observe(ids, obs)``, ``features(ids)`` and ``trace(ids) -> {key: array}``;
+and ``n``, ``observation_shape``, ``action_shape``. :class:`PerEnvSchedules` gives
+that interface to N scalar schedules (a residual over a law with no batched form).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+import numpy as np
+
+from agents import gain_schedule as gs
+from agents import gain_tuning_v1 as v1
+from agents.batched_laws import BatchedLeeBuss, batched_law, py_max, py_min, unit_action
+from fti_env.observation import IDX, SIZE
+
+_F, _FD, _E = IDX["f_n"], IDX["f_d_n"], IDX["e_f_n"]
+
+
+class BatchedFeatures:
+    """:class:`agents.gain_schedule.GainScheduleFeatures` over ``num_envs`` sub-envs; a window holds up to
+    ``capacity`` control steps."""
+
+    def __init__(self, num_envs: int, n_actions: int, capacity: int):
+        n = num_envs
+        self.n_actions = n_actions
+        self.size = 14 + n_actions
+        self._f = np.zeros((n, capacity))
+        self._e = np.zeros((n, capacity))
+        self._count = np.zeros(n, np.int64)
+        self._history = np.zeros((n, gs.HISTORY))  # oldest first, as the deque
+        self._prev_action = np.zeros((n, n_actions), np.float32)
+        self._last = np.zeros((n, SIZE), np.float32)
+
+    def reset(self, ids: np.ndarray, obs: np.ndarray) -> None:
+        self._history[ids] = 0.0
+        self._prev_action[ids] = 0.0
+        self._count[ids] = 0
+        self._last[ids] = obs
+
+    def add(self, ids: np.ndarray, obs: np.ndarray) -> None:
+        f_d = py_max(obs[:, _FD].astype(np.float64), 1e-6)
+        c = self._count[ids]
+        self._f[ids, c] = obs[:, _F].astype(np.float64) / f_d
+        self._e[ids, c] = obs[:, _E].astype(np.float64) / f_d
+        self._count[ids] = c + 1
+        self._last[ids] = obs
+
+    def features(self, ids: np.ndarray, actions: np.ndarray | None) -> np.ndarray:
+        """Close the windows of ``ids`` (``actions``: each one's action applied during it, NaN rows where
+        none was, i.e. right after reset) and return their features."""
+        obs = self._last[ids]
+        f_d = py_max(obs[:, _FD].astype(np.float64), 1e-6)
+        # the scalar code divides float32 by a Python float, which numpy does in float32
+        o = np.empty((len(ids), self.size), np.float32)
+        o[:, 0] = obs[:, _F] / f_d.astype(np.float32)
+        o[:, 1] = obs[:, _E] / f_d.astype(np.float32)
+        o[:, 2] = obs[:, IDX["de_f_dt_n_per_s"]] / (100.0 * f_d).astype(np.float32)
+        o[:, 3] = (obs[:, IDX["x_m"]] - obs[:, IDX["x_d_m"]]) * 100.0
+        o[:, 4] = obs[:, IDX["xdot_m_per_s"]] * 10.0
+        o[:, 5] = obs[:, IDX["x_dc_m"]] * 100.0
+        o[:, 6] = obs[:, IDX["phase"]]
+        counts = self._count[ids]
+        means = np.zeros(len(ids))
+        for c in np.unique(counts):  # one group per window length (shorter only where an episode ended)
+            rows = np.flatnonzero(counts == c)
+            if c == 0:
+                o[rows, 7] = o[rows, 1]
+                o[rows, 8] = o[rows, 9] = 0.0
+                continue
+            f = self._f[ids[rows], :c]
+            e = self._e[ids[rows], :c]
+            means[rows] = e.mean(axis=1)
+            o[rows, 7] = means[rows]
+            o[rows, 8] = f.std(axis=1)
+            o[rows, 9] = np.abs(np.diff(f, axis=1)).max(axis=1) if c > 1 else 0.0
+        o[:, 10:14] = self._history[ids]
+        if actions is not None:
+            acted = ~np.isnan(actions[:, 0])
+            self._prev_action[ids[acted]] = np.clip(actions[acted].astype(np.float32), -1.0, 1.0)
+        o[:, 14:] = self._prev_action[ids]
+        had = counts > 0
+        h = ids[had]
+        self._history[h, :-1] = self._history[h, 1:]
+        self._history[h, -1] = means[had]
+        self._count[ids] = 0
+        np.nan_to_num(o, copy=False, nan=0.0, posinf=1e6, neginf=-1e6)
+        return np.clip(o, -1e6, 1e6)
+
+
+class BatchedGainScheduler:
+    """:class:`agents.gain_schedule.GainScheduler` (v0's action map) over ``num_envs`` sub-envs."""
+
+    observation_shape = gs.GainScheduler.observation_shape
+    action_shape = gs.GainScheduler.action_shape
+    K0_N_PER_M = gs.PAPER_GAINS.k0_n_per_m  # the k0 (and m) every gain of the map has
+
+    def __init__(self, num_envs: int, control_steps_per_decision: int):
+        self.scalar = self._scalar(control_steps_per_decision)  # validates; its gains_for maps the actions
+        self.n = self.scalar.n
+        self.num_envs = num_envs
+        self.law = BatchedLeeBuss(num_envs, gs.PAPER_GAINS.m_kg, self.K0_N_PER_M)
+        self.window = BatchedFeatures(num_envs, self.action_shape[0], self.n + 1)
+        self._action = np.full((num_envs, self.action_shape[0]), math.nan)
+        self.dt_s = math.nan
+
+    @staticmethod
+    def _scalar(control_steps_per_decision: int):
+        return gs.GainScheduler(control_steps_per_decision)
+
+    def _gains(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(k_f, k_v, b) of each action row, by the scalar schedule's own map."""
+        g = [self.scalar.gains_for(a) for a in actions]
+        return (np.array([x.k_f for x in g]), np.array([x.k_v_s for x in g]), np.array([x.b_n_s_per_m for x in g]))
+
+    def reset(self, ids: np.ndarray, obs: np.ndarray, dt_s: float, x_dc_scale_m: float) -> np.ndarray:
+        self.dt_s = self.scalar.dt_s = float(dt_s)
+        c = self.scalar.gains_for(np.zeros(self.action_shape))
+        self.law.reset(ids, dt_s, x_dc_scale_m, c.k_f, c.k_v_s, c.b_n_s_per_m)
+        self._action[ids] = math.nan
+        self.window.reset(ids, obs)
+        self.observe(ids, obs)
+        return self.features(ids)
+
+    def decide(self, ids: np.ndarray, actions: np.ndarray) -> None:
+        self._action[ids] = actions
+        self.law.set_gains(ids, *self._gains(actions))
+
+    def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        return self.law.act(ids, obs)
+
+    def observe(self, ids: np.ndarray, obs: np.ndarray) -> None:
+        self.window.add(ids, obs)
+
+    def features(self, ids: np.ndarray) -> np.ndarray:
+        return self.window.features(ids, self._action[ids])
+
+    def trace(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        law = self.law
+        return {**law.trace(ids), "k_f": law.k_f[ids], "k_v_s": law.k_v_s[ids], "b_n_s_per_m": law.b_n_s_per_m[ids]}
+
+
+class BatchedStiffnessEstimate:
+    """:class:`agents.gain_tuning_v1.StiffnessEstimate` over ``num_envs`` sub-envs."""
+
+    def __init__(self, num_envs: int):
+        self.w, self.sx, self.sf, self.sxx, self.sxf = (np.zeros(num_envs) for _ in range(5))
+
+    def reset(self, ids: np.ndarray) -> None:
+        for a in (self.w, self.sx, self.sf, self.sxx, self.sxf):
+            a[ids] = 0.0
+
+    def add(self, ids: np.ndarray, x_m: np.ndarray, f_n: np.ndarray) -> None:
+        lam = v1.FORGETTING
+        w, sx, sf = lam * self.w[ids], lam * self.sx[ids], lam * self.sf[ids]
+        sxx, sxf = lam * self.sxx[ids], lam * self.sxf[ids]
+        c = f_n > 0
+        self.w[ids] = np.where(c, w + 1.0, w)
+        self.sx[ids] = np.where(c, sx + x_m, sx)
+        self.sf[ids] = np.where(c, sf + f_n, sf)
+        self.sxx[ids] = np.where(c, sxx + x_m * x_m, sxx)
+        self.sxf[ids] = np.where(c, sxf + x_m * f_n, sxf)
+
+    def var_x_m2(self, ids: np.ndarray) -> np.ndarray:
+        w = self.w[ids]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            mx = self.sx[ids] / w
+            var = py_max(self.sxx[ids] / w - mx * mx, 0.0)
+        return np.where(w < 2, 0.0, var)
+
+    def k_e_n_per_m(self, ids: np.ndarray) -> np.ndarray:
+        w = self.w[ids]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            mx, mf = self.sx[ids] / w, self.sf[ids] / w
+            cov = self.sxf[ids] / w - mx * mf
+            k = (cov + v1.VAR_PRIOR_M2 * v1.K_E_PRIOR_N_PER_M) / (self.var_x_m2(ids) + v1.VAR_PRIOR_M2)
+        lo, hi = v1.K_E_RANGE_N_PER_M
+        return np.where(w < 2, v1.K_E_PRIOR_N_PER_M, py_min(py_max(k, lo), hi))
+
+
+class BatchedGainSchedulerV1(BatchedGainScheduler):
+    """:class:`agents.gain_tuning_v1.GainSchedulerV1` over ``num_envs`` sub-envs."""
+
+    observation_shape = v1.GainSchedulerV1.observation_shape
+    action_shape = v1.GainSchedulerV1.action_shape
+    K0_N_PER_M = v1.K0_N_PER_M
+
+    def __init__(self, num_envs: int, control_steps_per_decision: int):
+        super().__init__(num_envs, control_steps_per_decision)
+        self.k_e = BatchedStiffnessEstimate(num_envs)
+
+    @staticmethod
+    def _scalar(control_steps_per_decision: int):
+        return v1.GainSchedulerV1(control_steps_per_decision)
+
+    def reset(self, ids, obs, dt_s, x_dc_scale_m):
+        self.k_e.reset(ids)
+        return super().reset(ids, obs, dt_s, x_dc_scale_m)
+
+    def observe(self, ids, obs):
+        super().observe(ids, obs)
+        self.k_e.add(ids, obs[:, IDX["x_m"]].astype(np.float64), obs[:, _F].astype(np.float64))
+
+    def rho(self, ids: np.ndarray, k_e: np.ndarray) -> np.ndarray:
+        law = self.law
+        return (1.0 + law.k0_n_per_m * law.k_f[ids]) * k_e * self.dt_s / (2.0 * law.b_n_s_per_m[ids])
+
+    def features(self, ids):
+        o = np.empty((len(ids), v1.N_FEATURES), np.float32)
+        o[:, :14 + v1.N_ACTIONS] = super().features(ids)
+        k_e = self.k_e.k_e_n_per_m(ids)
+        log10 = math.log10  # per element, as the scalar code (numpy's log10 may take another route)
+        o[:, -3] = [log10(k / v1.K_E_PRIOR_N_PER_M) for k in k_e.tolist()]
+        o[:, -2] = [log10(1.0 + v / v1.VAR_PRIOR_M2) for v in self.k_e.var_x_m2(ids).tolist()]
+        o[:, -1] = [log10(r) for r in py_max(self.rho(ids, k_e), 1e-12).tolist()]
+        return o
+
+    def trace(self, ids):
+        k_e = self.k_e.k_e_n_per_m(ids)
+        return {**super().trace(ids), "k_e_hat_n_per_m": k_e, "rho": self.rho(ids, k_e)}
+
+
+class BatchedResidual:
+    """:class:`agents.residual_v0.ResidualSchedule` over ``num_envs`` sub-envs; its base law batched
+    (:func:`agents.batched_laws.batched_law`), or None if it has no batched form."""
+
+    def __init__(self, num_envs: int, scalar, base_law):
+        self.scalar = scalar
+        self.n = scalar.n
+        self.observation_shape, self.action_shape = scalar.observation_shape, scalar.action_shape
+        self.max_correction_m = scalar.max_correction_m
+        self.base = base_law
+        self.window = BatchedFeatures(num_envs, self.action_shape[0], self.n + 1)
+        self._action = np.full((num_envs, self.action_shape[0]), math.nan)
+        self.correction_m = np.zeros(num_envs)
+        self.x_dc = np.zeros(num_envs)
+        self.x_dc_scale_m = 0.2
+
+    def reset(self, ids, obs, dt_s, x_dc_scale_m):
+        self.base.reset(ids, dt_s, x_dc_scale_m)
+        self.x_dc_scale_m = float(x_dc_scale_m)
+        self._action[ids] = math.nan
+        self.correction_m[ids] = 0.0
+        self.window.reset(ids, obs)
+        self.window.add(ids, obs)
+        return self.features(ids)
+
+    def decide(self, ids, actions):
+        self._action[ids] = actions
+        self.correction_m[ids] = np.clip(actions[:, 0], -1.0, 1.0) * self.max_correction_m
+
+    def act(self, ids, obs):
+        self.base.act(ids, obs)
+        x_dc = self.base.x_dc[ids] + self.correction_m[ids]
+        self.x_dc[ids] = x_dc
+        return unit_action(x_dc, self.x_dc_scale_m)
+
+    def observe(self, ids, obs):
+        self.window.add(ids, obs)
+
+    def features(self, ids):
+        return self.window.features(ids, self._action[ids])
+
+    def trace(self, ids):
+        return {"x_dc_m": self.x_dc[ids], "x_dc_base_m": self.base.x_dc[ids], "correction_m": self.correction_m[ids]}
+
+
+class PerEnvSchedules:
+    """N scalar schedules behind the batched interface (one Python object per sub-env)."""
+
+    def __init__(self, num_envs: int, make_schedule: Callable[[], object]):
+        self.schedules = [make_schedule() for _ in range(num_envs)]
+        s0 = self.schedules[0]
+        self.n, self.observation_shape, self.action_shape = s0.n, s0.observation_shape, s0.action_shape
+
+    def reset(self, ids, obs, dt_s, x_dc_scale_m):
+        return np.stack([self.schedules[i].reset(o, dt_s, x_dc_scale_m) for i, o in zip(ids, obs)])
+
+    def decide(self, ids, actions):
+        for i, a in zip(ids, actions):
+            self.schedules[i].decide(a)
+
+    def act(self, ids, obs):
+        return np.array([self.schedules[i].act(o)[0] for i, o in zip(ids, obs)], np.float32)
+
+    def observe(self, ids, obs):
+        for i, o in zip(ids, obs):
+            self.schedules[i].observe(o)
+
+    def features(self, ids):
+        return np.stack([self.schedules[i].features() for i in ids])
+
+    def trace(self, ids):
+        rows = [self.schedules[i].trace() for i in ids]
+        return {key: np.array([r[key] for r in rows]) for key in rows[0]} if rows else {}
+
+
+def residual(num_envs: int, make_scalar: Callable[[], object]):
+    """The batched residual schedule if its base law has a batched form, else N scalar ones."""
+    scalar = make_scalar()
+    law = batched_law(scalar.base, num_envs)
+    return PerEnvSchedules(num_envs, make_scalar) if law is None else BatchedResidual(num_envs, scalar, law)
