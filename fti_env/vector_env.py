@@ -120,7 +120,12 @@ class ForceTrackingVectorEnv(VectorEnv):
         self.x_d, self.z0, self.x_e0, self.duration = f(), f(), f(), f()
         self.safety_n, self.loss_limit_s = f(), f()
         self.flat = np.ones(n, bool)
-        self._surface_fn: list = [None] * n  # each sub-env's x_e(s) and x_e'(s) (its scenario's objects)
+        # each sub-env's wall profile: its kind's class (array form, fti_env.wall_profile) and parameter row,
+        # or, for a kind without the array form, its scenario's own objects x_e(s) and x_e'(s)
+        self._profile_classes: list[type] = []
+        self._profile_code = np.full(n, -1, np.int64)  # index into _profile_classes, -1: flat, -2: scalar
+        self._profile_params = np.zeros((n, 4))
+        self._surface_fn: list = [None] * n
         self._slope_fn: list = [None] * n
         self.x_dc, self.last_action, self.e_f, self.de_f = f(), f(), f(), f()
         self.had_contact = np.zeros(n, bool)
@@ -133,6 +138,7 @@ class ForceTrackingVectorEnv(VectorEnv):
         self._k_e_holds = np.zeros((n, 1), bool)  # k_e the same at every substep of period k
         self._obs = np.zeros((n, obs_layout.SIZE), np.float32)
         self._autoreset = np.zeros(n, bool)
+        self._all = np.arange(n)
         self._started = False
 
     # ------------------------------------------------------------------ scenarios
@@ -199,8 +205,21 @@ class ForceTrackingVectorEnv(VectorEnv):
         self.x_d[i], self.z0[i], self.x_e0[i] = sc.x_d_m, sc.motion.z_start_m, sc.wall.x_e_m
         self.duration[i], self.safety_n[i], self.loss_limit_s[i] = sc.duration_s, sc.safety_force_n, \
             sc.contact_loss_limit_s
-        self.flat[i] = sc.wall.profile.kind == "flat"
-        self._surface_fn[i], self._slope_fn[i] = sc.wall.surface_m, sc.wall.profile.slope
+        profile = sc.wall.profile
+        self.flat[i] = profile.kind == "flat"
+        self._surface_fn[i], self._slope_fn[i] = sc.wall.surface_m, profile.slope
+        if self.flat[i]:
+            self._profile_code[i] = -1
+        elif type(profile).ARRAY_FORM:
+            if type(profile) not in self._profile_classes:
+                self._profile_classes.append(type(profile))
+            self._profile_code[i] = self._profile_classes.index(type(profile))
+            row = profile.array_params()
+            if len(row) > self._profile_params.shape[1]:
+                self._profile_params = np.pad(self._profile_params, ((0, 0), (0, len(row) - self._profile_params.shape[1])))
+            self._profile_params[i, : len(row)] = row
+        else:
+            self._profile_code[i] = -2
         self.sensor.configure(i, ForceSensor(sc.sensor, T))
         self.k[i] = 0
         self.x_dc[i] = self.last_action[i] = self.de_f[i] = self.no_contact_s[i] = 0.0
@@ -208,59 +227,71 @@ class ForceTrackingVectorEnv(VectorEnv):
         return self._start_pose(sc.wall.surface_m(0.0) - sc.gap_m, sc.motion.z_start_m)
 
     # ------------------------------------------------------------------ the wall and the force
-    def _surface(self, ids: np.ndarray, s: np.ndarray, slopes: bool) -> tuple[np.ndarray, np.ndarray | None]:
-        """x_e(s) (and x_e'(s)) under each tool: flat walls in numpy, shaped ones by their own profile
-        object (one call each; their kinds and parameters differ per sub-env)."""
+    def _surface(self, ids: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """x_e(s) and x_e'(s) under each tool: flat walls as x_e + 0.0, shaped ones by their kind's array form
+        (:meth:`fti_env.wall_profile.WallProfile.offset_array`, one call per kind present, the scalar
+        methods' bits), a kind without one by its own objects, one call each."""
         x_e = self.x_e0[ids] + 0.0
-        slope = np.zeros(len(ids)) if slopes else None
-        shaped = np.flatnonzero(~self.flat[ids])
-        if len(shaped):
-            envs = ids[shaped].tolist()
-            at = s[shaped].tolist()
-            x_e[shaped] = [self._surface_fn[i](x) for i, x in zip(envs, at)]
-            if slopes:
-                slope[shaped] = [self._slope_fn[i](x) for i, x in zip(envs, at)]
+        slope = np.zeros(len(ids))
+        codes = self._profile_code[ids]
+        shaped = codes != -1
+        if shaped.any():
+            for c, cls in enumerate(self._profile_classes):
+                sel = codes == c
+                if sel.any():
+                    j, at = ids[sel], s[sel]
+                    p = self._profile_params[j]
+                    x_e[sel] = self.x_e0[j] + cls.offset_array(p, at)
+                    slope[sel] = cls.slope_array(p, at)
+            scalar = np.flatnonzero(codes == -2)
+            if len(scalar):
+                envs, at = ids[scalar].tolist(), s[scalar].tolist()
+                x_e[scalar] = [self._surface_fn[i](x) for i, x in zip(envs, at)]
+                slope[scalar] = [self._slope_fn[i](x) for i, x in zip(envs, at)]
         return x_e, slope
 
-    def _update_wall(self, ids: np.ndarray, sub: np.ndarray, s: np.ndarray | None = None) -> None:
-        """The spring wall's tangent at distance s along the wall (default: the tool's) and k_e at substep
-        ``sub`` (``k * substeps + j``), for the physics that follows
+    def _update_wall(self, ids: np.ndarray, sub: np.ndarray, s: np.ndarray | None = None,
+                     surface: tuple[np.ndarray, np.ndarray] | None = None) -> None:
+        """The spring wall's tangent at distance s along the wall (default: the tool's; ``surface``: x_e and
+        x_e' there, if known) and k_e at substep ``sub`` (``k * substeps + j``), for the physics that follows
         (:meth:`fti_env.wall.PhysicalWall.update`, :meth:`fti_env.contact.SpringWallContact.update`)."""
+        at = self._rows(ids)
         if s is None:
-            s = self.physics.site_xpos[ids, self.physics.site, 2] - self.z0[ids]
-        x_e, slope = self._surface(ids, s, slopes=True)
-        self.physics.set_wall(ids, *SpringWallContact.tangent(self._k_e[ids, sub], x_e, slope, self.z0[ids] + s))
+            s = self.physics.site_xpos[at, self.physics.site, 2] - self.z0[at]
+        x_e, slope = self._surface(ids, s) if surface is None else surface
+        self.physics.set_wall(at, *SpringWallContact.tangent(self._k_e[ids, sub], x_e, slope, self.z0[at] + s))
+
+    def _rows(self, ids: np.ndarray):
+        """How to index the rows of sub-envs ``ids`` (sorted) in an (N, ...) array: all of them as a slice
+        (a view, no copy), else the index array."""
+        return slice(None) if len(ids) == self.num_envs else ids
 
     def _measure(self, ids: np.ndarray, k: np.ndarray) -> None:
         """Wall state, true and measured force at the current state of sub-envs ``ids`` (sample k); the wall is
         refreshed there first, as the single env's ``_measure``."""
-        pos = self.physics.site_xpos[ids, self.physics.site]
-        x, s = pos[:, 0], pos[:, 2] - self.z0[ids]
-        x_e, _ = self._surface(ids, s, slopes=False)
-        k_e = self._k_e[ids, k * self.substeps]
-        self._update_wall(ids, k * self.substeps, s)
+        at = self._rows(ids)
+        pos = self.physics.site_xpos[at, self.physics.site]
+        x, s = pos[:, 0], pos[:, 2] - self.z0[at]
+        surface = self._surface(ids, s)
+        x_e = surface[0]
+        sub = k * self.substeps
+        k_e = self._k_e[ids, sub]
+        self._update_wall(ids, sub, s, surface)
         p = x - x_e
         f_true = np.where(p > 0.0, k_e * p, 0.0)
-        self.ws_x[ids], self.ws_s[ids], self.ws_xe[ids], self.ws_ke[ids], self.ws_p[ids] = x, s, x_e, k_e, p
-        self.f_true[ids] = f_true
-        self.f_meas[ids] = self.sensor.measure(ids, f_true, self._rngs)
+        self.ws_x[at], self.ws_s[at], self.ws_xe[at], self.ws_ke[at], self.ws_p[at] = x, s, x_e, k_e, p
+        self.f_true[at] = f_true
+        self.f_meas[at] = self.sensor.measure(ids, f_true, self._rngs)
 
     def _write_obs(self, ids: np.ndarray) -> None:
         ph = self.physics
-        pos = ph.site_xpos[ids, ph.site]
-        vel = object_velocity(ph.cvel[ids, ph.body], pos, ph.subtree_com[ids, ph.root])
-        o = self._obs
-        o[ids, 0] = self.f_meas[ids]
-        o[ids, 1] = self.f_d[ids]
-        o[ids, 2] = self.e_f[ids]
-        o[ids, 3] = self.de_f[ids]
-        o[ids, 4] = pos[:, 0]
-        o[ids, 5] = vel[:, 3]
-        o[ids, 6] = pos[:, 2] - self.z0[ids]
-        o[ids, 7] = vel[:, 5]
-        o[ids, 8] = self.x_d[ids]
-        o[ids, 9] = self.x_dc[ids]
-        o[ids, 10] = np.minimum(1.0, self.k[ids] * self.period_s / self.duration[ids])
+        at = self._rows(ids)
+        pos = ph.site_xpos[at, ph.site]
+        vel = object_velocity(ph.cvel[at, ph.body], pos, ph.subtree_com[at, ph.root])
+        cols = (self.f_meas[at], self.f_d[at], self.e_f[at], self.de_f[at], pos[:, 0], vel[:, 3],
+                pos[:, 2] - self.z0[at], vel[:, 5], self.x_d[at], self.x_dc[at],
+                np.minimum(1.0, self.k[at] * self.period_s / self.duration[at]))
+        self._obs[at] = np.stack(cols, axis=1)  # float64 columns rounded to the float32 layout, as one by one
 
     # ------------------------------------------------------------------ API
     def reset(self, *, seed: int | list | None = None, options: dict | None = None):
@@ -285,8 +316,7 @@ class ForceTrackingVectorEnv(VectorEnv):
         self._reset_ids(ids, [seeds[i] for i in ids])
         self._autoreset[ids] = False
         self._started = True
-        zero = np.zeros(n)
-        return self._observations(), self._infos(ids, zero, zero, zero, np.zeros(n, bool), None)
+        return self._observations(), self._infos(ids, *self._outputs()[1:])
 
     def _reset_ids(self, ids: np.ndarray, seeds: list) -> None:
         q0 = np.zeros((len(ids), N_JOINTS))
@@ -326,120 +356,136 @@ class ForceTrackingVectorEnv(VectorEnv):
     def step_some(self, actions, mask: np.ndarray):
         """Step only the sub-envs where ``mask`` (bool, (N,)) is True, without autoreset: the others keep
         their state, and the caller resets ended ones with ``reset(options={"reset_mask": ...})``. For an
-        env that runs several control steps per decision (:mod:`agents.decision_vector_env`). Returns
-        step's tuple; rewards and flags are 0 / False and info unset for the sub-envs not stepped."""
+        env that runs several control steps per decision (:mod:`agents.decision_vector_env`) and for
+        :mod:`fti.batched_rollout`. Returns step's tuple; rewards and flags are 0 / False and info unset
+        for the sub-envs not stepped."""
         a_raw = self._check_actions(actions)
         mask = np.asarray(mask)
         if mask.shape != (self.num_envs,) or mask.dtype != np.bool_:
             raise ValueError(f"mask: expected a bool array of shape ({self.num_envs},), got {mask!r}")
-        n = self.num_envs
-        out = (np.zeros(n), np.zeros(n, bool), np.zeros(n, bool), np.zeros(n), np.zeros(n), np.zeros(n),
-               np.zeros(n, bool), np.full(n, None, dtype=object))
-        rewards, terminated, truncated, r_force, r_smooth, r_term, clipped, reasons = out
+        out = self._outputs()
         ids = np.flatnonzero(mask)
         if len(ids):
             self._step_ids(ids, a_raw[ids], *out)
+        rewards, terminated, truncated = out[:3]
         self._autoreset[ids] = (terminated | truncated)[ids]
-        return (self._observations(), rewards, terminated, truncated,
-                self._infos(ids, r_force, r_smooth, r_term, clipped, reasons))
+        return self._observations(), rewards, terminated, truncated, self._infos(ids, *out[1:])
 
     def step(self, actions):
         a_raw = self._check_actions(actions)
         n = self.num_envs
-        rewards = np.zeros(n)
-        terminated = np.zeros(n, bool)
-        truncated = np.zeros(n, bool)
-        r_force, r_smooth, r_term = np.zeros(n), np.zeros(n), np.zeros(n)
-        clipped = np.zeros(n, bool)
-        reasons = np.full(n, None, dtype=object)
+        out = self._outputs()
         resetting = np.flatnonzero(self._autoreset)
-        ids = np.flatnonzero(~self._autoreset)
+        ids = np.flatnonzero(~self._autoreset) if len(resetting) else self._all
         if len(resetting):
             self._reset_ids(resetting, [None] * len(resetting))
         if len(ids):
-            self._step_ids(ids, a_raw[ids], rewards, terminated, truncated, r_force, r_smooth, r_term, clipped,
-                           reasons)
+            self._step_ids(ids, a_raw[ids] if len(ids) < n else a_raw, *out)
+        rewards, terminated, truncated = out[:3]
         self._autoreset = terminated | truncated
-        all_ids = np.arange(n)
-        return (self._observations(), rewards, terminated, truncated,
-                self._infos(all_ids, r_force, r_smooth, r_term, clipped, reasons))
+        return self._observations(), rewards, terminated, truncated, self._infos(self._all, *out[1:])
+
+    def _outputs(self) -> tuple:
+        """A step's per-sub-env outputs, zero / False until set: rewards, terminated, truncated, then
+        info's reward terms, action_clipped and termination_reason."""
+        n = self.num_envs
+        rew = np.zeros((4, n))  # rewards, reward_force, reward_smooth, reward_terminal
+        flags = np.zeros((3, n), bool)  # terminated, truncated, action_clipped
+        return rew[0], flags[0], flags[1], rew[1], rew[2], rew[3], flags[2], np.full(n, None, dtype=object)
 
     def _step_ids(self, ids, a_raw, rewards, terminated, truncated, r_force, r_smooth, r_term, clipped, reasons):
+        """One control step of the sub-envs ``ids`` (sorted; all of them, ``self._all``, in the common case,
+        where every gather below is a view instead of a copy)."""
         ph = self.physics
         T = self.period_s
+        full = len(ids) == self.num_envs
+        at = slice(None) if full else ids  # the rows of these sub-envs in every (N, ...) array
         a = np.clip(a_raw, -1.0, 1.0)
-        k = self.k[ids]
+        k = self.k[at].copy()
         # before the physics: x_c = x_d - x_dc along the normal, the motion along the wall, the wall
         x_dc = a * self.x_dc_scale_m
-        self.x_dc[ids] = x_dc
+        self.x_dc[at] = x_dc
         p_c = np.zeros((len(ids), 3))
-        p_c[:, 0] = self.x_d[ids] - x_dc
-        p_c[:, 2] = self.z0[ids] + self._tables[1, ids, k]
+        p_c[:, 0] = self.x_d[at] - x_dc
+        p_c[:, 2] = self.z0[at] + self._tables[1, ids, k]
         v_ff = np.zeros((len(ids), 3))
         v_ff[:, 2] = self._tables[2, ids, k]
-        ph.ctrl[ids, :N_JOINTS] = self.inner.torques(ph, ids, p_c, v_ff, self.q_posture[ids])
+        ph.ctrl[at, :N_JOINTS] = self.inner.torques(ph, None if full else ids, p_c, v_ff, self.q_posture[at])
         # the substeps, torques held; the wall refreshed before each at its time and the tool's s
         # (the first substep's at the last sample). A flat wall whose k_e holds over the period gets the
         # same values at every refresh, so its substeps run in one call (bit for bit the same).
         S = self.substeps
-        static = self.flat[ids] & self._k_e_holds[ids, k]
-        if static.any():
-            ph.step(ids[static], S)
-        moving = ids[~static]
-        if len(moving):
+        static = self.flat[at] & self._k_e_holds[ids, k]
+        if static.all():
+            ph.step(None if full else ids, S)
+        else:
+            if static.any():
+                ph.step(ids[static], S)
+            moving = ids[~static]
+            k_moving = k[~static] * S
             for j in range(S):
                 if j:
-                    self._update_wall(moving, k[~static] * S + j)
+                    self._update_wall(moving, k_moving + j)
                 ph.step(moving, 1)
         # after: the clock, the force, the force error
-        k = k + 1
-        self.k[ids] = k
-        t = k * T
+        k += 1
+        self.k[at] = k
         f_d = self._tables[0, ids, k]
-        self.f_d[ids] = f_d
-        qv = ph.qvel[ids]
+        self.f_d[at] = f_d
+        qv = ph.qvel[at]
         speed2 = np.einsum("ij,ij->i", qv, qv)
-        diverged = ~(speed2 < MAX_JOINT_SPEED_RAD_S**2) | (ph.time[ids] < t - self._t_tol)
-        ok = ids[~diverged]
-        f_true = np.zeros(len(ids))
-        if len(ok):
-            k_ok = self.k[ok]
-            self._measure(ok, k_ok)
-            e_f = self.f_d[ok] - self.f_meas[ok]
-            self.de_f[ok] += self._de_alpha * ((e_f - self.e_f[ok]) / T - self.de_f[ok])
-            self.e_f[ok] = e_f
-            self._write_obs(ok)
-            f_true[~diverged] = self.f_true[ok]
-        bad = ids[diverged]
-        self.f_true[bad] = self.f_meas[bad] = 0.0
+        diverged = ~(speed2 < MAX_JOINT_SPEED_RAD_S**2) | (ph.time[at] < k * T - self._t_tol)
+        if not diverged.any():
+            self._measure(ids, k)
+            e_f = f_d - self.f_meas[at]
+            self.de_f[at] += self._de_alpha * ((e_f - self.e_f[at]) / T - self.de_f[at])
+            self.e_f[at] = e_f
+            self._write_obs(ids)
+            f_true = self.f_true[at].copy()
+        else:
+            ok = ids[~diverged]
+            f_true = np.zeros(len(ids))
+            if len(ok):
+                self._measure(ok, self.k[ok])
+                e_f = self.f_d[ok] - self.f_meas[ok]
+                self.de_f[ok] += self._de_alpha * ((e_f - self.e_f[ok]) / T - self.de_f[ok])
+                self.e_f[ok] = e_f
+                self._write_obs(ok)
+                f_true[~diverged] = self.f_true[ok]
+            bad = ids[diverged]
+            self.f_true[bad] = self.f_meas[bad] = 0.0
         # the episode end, in the single env's order
-        reason = np.full(len(ids), None, dtype=object)
-        reason[diverged] = "diverged"
         live = ~diverged
-        safety = live & (f_true > self.safety_n[ids])
-        reason[safety] = "safety_limit"
+        safety = live & (f_true > self.safety_n[at])
         live &= ~safety
         touching = live & (f_true > 0.0)
-        self.had_contact[ids[touching]] = True
-        self.no_contact_s[ids[touching]] = 0.0
-        lost = live & ~touching & self.had_contact[ids]
-        self.no_contact_s[ids[lost]] += T
-        gone = lost & (self.no_contact_s[ids] > self.loss_limit_s[ids])
-        reason[gone] = "contact_lost"
+        had = self.had_contact[at] | touching
+        self.had_contact[at] = had
+        no_contact = np.where(touching, 0.0, self.no_contact_s[at])
+        lost = live & ~touching & had
+        no_contact[lost] += T
+        self.no_contact_s[at] = no_contact
+        gone = lost & (no_contact > self.loss_limit_s[at])
         live &= ~gone
-        reason[live & (ph.nl[ids] > 0)] = "joint_limit"
-        term = reason != None  # noqa: E711  (object array)
-        trunc = ~term & (k >= self.n_steps[ids])
+        limit = live & (ph.nl[at] > 0)
+        term = diverged | safety | gone | limit
+        if term.any():
+            reason = np.full(len(ids), None, dtype=object)
+            reason[diverged] = "diverged"
+            reason[safety] = "safety_limit"
+            reason[gone] = "contact_lost"
+            reason[limit] = "joint_limit"
+            reasons[ids] = reason
+        trunc = ~term & (k >= self.n_steps[at])
         rf = -np.minimum(np.abs(f_d - f_true) / f_d, 2.0)
-        step = (a - self.last_action[ids]).tolist()  # squared with libm's pow, as Python's ** (numpy's x*x differs)
+        step = (a - self.last_action[at]).tolist()  # squared with libm's pow, as Python's ** (numpy's x*x differs)
         rs = -self.smooth_weight * np.fromiter(map(math.pow, step, [2.0] * len(step)), float, len(step))
-        rt = np.where(term, self._terminal_reward(ids, k), 0.0)
-        self.last_action[ids] = a
+        rt = np.where(term, self._terminal_reward(ids, k), 0.0) if term.any() else np.zeros(len(ids))
+        self.last_action[at] = a
         rewards[ids] = rf + rs + rt
         terminated[ids], truncated[ids] = term, trunc
         r_force[ids], r_smooth[ids], r_term[ids] = rf, rs, rt
         clipped[ids] = a != a_raw
-        reasons[ids] = reason
 
     def _terminal_reward(self, ids: np.ndarray, k: np.ndarray) -> np.ndarray | float:
         """reward_terminal of sub-envs ``ids`` terminating after step k (v0: the penalty)."""
@@ -449,29 +495,30 @@ class ForceTrackingVectorEnv(VectorEnv):
         """What reset and step return (v0: the observation layout itself)."""
         return self._obs.copy()
 
-    def _infos(self, ids, r_force, r_smooth, r_term, clipped, reasons) -> dict:
-        """Gymnasium's vector info: one array per key over all sub-envs, ``_key`` True where set (``ids``);
-        the reward terms and ``clipped`` are full-length arrays."""
+    def _infos(self, ids, terminated, truncated, r_force, r_smooth, r_term, clipped, reasons) -> dict:
+        """Gymnasium's vector info: one array per key over all sub-envs, ``_key`` True where set (``ids``,
+        zero elsewhere); ``termination_reason`` where a sub-env terminated. Each key its own array."""
         n = self.num_envs
-        mask = np.zeros(n, bool)
-        mask[ids] = True
-        values = {
-            "t_s": self.k * self.period_s, "f_true_n": self.f_true, "f_measured_n": self.f_meas, "f_d_n": self.f_d,
-            "k_e_n_per_m": self.ws_ke, "x_e_m": self.ws_xe, "penetration_m": self.ws_p, "x_m": self.ws_x,
-            "s_m": self.ws_s, "x_c_m": self.x_d - self.x_dc, "x_dc_m": self.x_dc,
-        }
-        values.update({"reward_force": r_force, "reward_smooth": r_smooth, "reward_terminal": r_term,
-                       "action_clipped": clipped})
+        full = len(ids) == n
+        rows = np.empty((len(_INFO_KEYS) - 1, n))  # the float keys, in _INFO_KEYS' order
+        np.multiply(self.k, self.period_s, out=rows[0])
+        rows[1:9] = (self.f_true, self.f_meas, self.f_d, self.ws_ke, self.ws_xe, self.ws_p, self.ws_x, self.ws_s)
+        np.subtract(self.x_d, self.x_dc, out=rows[9])
+        rows[10:] = (self.x_dc, r_force, r_smooth, r_term)
+        masks = np.zeros((len(_INFO_KEYS), n), bool)
+        masks[:, ids] = True
+        if not full:
+            rows = np.where(masks[0], rows, 0.0)
+            clipped = np.where(masks[0], clipped, False)
         info: dict[str, Any] = {}
-        for key in _INFO_KEYS:
-            v = values[key]
-            info[key] = np.where(mask, v, np.zeros((), v.dtype))
-            info["_" + key] = mask.copy()
-        if reasons is not None:
-            ended = np.array([r is not None for r in reasons])
-            if ended.any():
-                info["termination_reason"] = reasons
-                info["_termination_reason"] = ended
+        for j, key in enumerate(_INFO_KEYS[:-1]):
+            info[key] = rows[j]
+            info["_" + key] = masks[j]
+        info["action_clipped"] = clipped
+        info["_action_clipped"] = masks[-1]
+        if terminated.any():
+            info["termination_reason"] = reasons
+            info["_termination_reason"] = terminated.copy()
         return info
 
     def set_inner_loop_gains(self, gains: Any) -> None:

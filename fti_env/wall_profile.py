@@ -184,6 +184,26 @@ class WallProfile:
         """Distances s (m) where delta(s) or its slope is not smooth, in increasing order."""
         return ()
 
+    # ------------------------------------------------------------------ many profiles of one kind at once
+    #: whether the kind has the array form below (a kind without it is evaluated profile by profile)
+    ARRAY_FORM: ClassVar[bool] = False
+
+    def array_params(self) -> tuple[float, ...]:
+        """The numbers :meth:`offset_array` and :meth:`slope_array` read, one row per profile."""
+        raise NotImplementedError
+
+    @staticmethod
+    def offset_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """``offset`` of m profiles of this kind at once: ``p`` (m, k) their :meth:`array_params` rows,
+        ``s`` (m,) one distance each. The scalar method is the reference: the same IEEE operations in the
+        same order, so the same bits (``tests/test_wall.py`` checks it on dense inputs and the kinks)."""
+        raise NotImplementedError
+
+    @staticmethod
+    def slope_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """``slope`` of m profiles of this kind at once (as :meth:`offset_array`)."""
+        raise NotImplementedError
+
     def disturbance_positions_m(self) -> tuple[float, ...]:
         """Distances s (m) where the surface steps toward or away from the tool: crossing one is an event
         after which the harness allows the force a transient (:mod:`fti.metrics`). None by default."""
@@ -213,6 +233,19 @@ class Flat(WallProfile):
 
     def max_abs_slope(self) -> float:
         return 0.0
+
+    ARRAY_FORM: ClassVar[bool] = True
+
+    def array_params(self) -> tuple[float, ...]:
+        return ()
+
+    @staticmethod
+    def offset_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        return np.zeros(len(s))
+
+    @staticmethod
+    def slope_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        return np.zeros(len(s))
 
 
 class _Triangle(WallProfile):
@@ -247,6 +280,21 @@ class _Triangle(WallProfile):
 
     def _slope_formula(self) -> str:
         return "size / half_width_m"
+
+    ARRAY_FORM: ClassVar[bool] = True
+
+    def array_params(self) -> tuple[float, ...]:
+        return (self._amplitude_m, self.center_m, self.half_width_m)
+
+    @staticmethod
+    def offset_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        u = 1.0 - np.abs(s - p[:, 1]) / p[:, 2]
+        return p[:, 0] * np.where(u > 0.0, u, 0.0)  # Python's max(0.0, u): u only where u > 0.0
+
+    @staticmethod
+    def slope_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        d = s - p[:, 1]
+        return np.where(np.abs(d) >= p[:, 2], 0.0, -p[:, 0] / p[:, 2] * np.where(d >= 0, 1.0, -1.0))
 
 
 @register_profile
@@ -294,6 +342,19 @@ class Tilt(WallProfile):
     def max_abs_slope(self) -> float:
         return abs(self.gradient)
 
+    ARRAY_FORM: ClassVar[bool] = True
+
+    def array_params(self) -> tuple[float, ...]:
+        return (self.gradient,)
+
+    @staticmethod
+    def offset_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        return p[:, 0] * s
+
+    @staticmethod
+    def slope_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        return p[:, 0].copy()
+
 
 @register_profile
 @dataclass(frozen=True)
@@ -317,6 +378,22 @@ class Sinusoid(WallProfile):
 
     def _slope_formula(self) -> str:
         return "2 pi amplitude_m / wavelength_m"
+
+    ARRAY_FORM: ClassVar[bool] = True
+
+    def array_params(self) -> tuple[float, ...]:
+        return (self.amplitude_m, self.wavelength_m, self.phase_rad)
+
+    @staticmethod
+    def offset_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        u = 2.0 * math.pi * s / p[:, 1] + p[:, 2]
+        return p[:, 0] * np.fromiter(map(math.sin, u.tolist()), float, len(u))  # libm's sin (numpy's may differ)
+
+    @staticmethod
+    def slope_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        w = p[:, 1]
+        u = 2.0 * math.pi * s / w + p[:, 2]
+        return p[:, 0] * 2.0 * math.pi / w * np.fromiter(map(math.cos, u.tolist()), float, len(u))
 
     def max_abs_offset_m(self, length_m: float) -> float:
         # |sin u| peaks at u = pi/2 + k pi; u runs over [phase, phase + 2 pi length / wavelength]
@@ -364,3 +441,22 @@ class Step(WallProfile):
 
     def max_abs_slope(self) -> float:
         return 0.0 if self.height_m == 0.0 else self.ramp_slope
+
+    ARRAY_FORM: ClassVar[bool] = True
+
+    def array_params(self) -> tuple[float, ...]:
+        return (self.height_m, self.position_m, self.ramp_slope, self.ramp_length_m)
+
+    @staticmethod
+    def offset_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        h, pos = p[:, 0], p[:, 1]
+        with np.errstate(divide="ignore", invalid="ignore"):  # a zero height: no ramp (masked below)
+            u = (s - pos) / p[:, 3]
+        ramp = -h * np.where(u < 1.0, u, 1.0)  # Python's min(1.0, u): u only where u < 1.0
+        return np.where((s <= pos) | (h == 0.0), 0.0, ramp)
+
+    @staticmethod
+    def slope_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
+        h, pos = p[:, 0], p[:, 1]
+        on = (pos <= s) & (s < pos + p[:, 3])
+        return np.where((h == 0.0) | ~on, 0.0, -p[:, 2])

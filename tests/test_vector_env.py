@@ -40,6 +40,20 @@ INDENT = _short("paper/fig9", name="indent", wall={
     "profile": {"kind": "indent", "depth_m": 0.002, "center_m": 0.03, "half_width_m": 0.02}})
 
 
+def _profile(kind, **params):
+    return _short("paper/fig9", name=f"profile_{kind}", wall={
+        "x_e_m": 0.4, "contact": "spring", "stiffness": {"kind": "constant", "k_e_n_per_m": 1.0e4},
+        "profile": {"kind": kind, **params}})
+
+
+# every profile kind, each crossed by the short motion (s from 0 to 0.06 m), with a noisy sensor on one
+PROFILES = [_profile("indent", depth_m=0.002, center_m=0.03, half_width_m=0.02),
+            _profile("burr", height_m=0.001, center_m=0.02, half_width_m=0.015),
+            _profile("tilt", slope=-0.05), _profile("sinusoid", amplitude_m=0.001, wavelength_m=0.03, phase_rad=0.3),
+            {**_profile("step", height_m=0.002, position_m=0.02, ramp_slope=0.1),
+             "sensor": {"noise_std_n": 0.5, "lowpass_hz": 200.0}}, _profile("flat")]
+
+
 def _run_both(scenario, num_envs, n_steps, seed, action_rng_seed=0, low=-0.05, high=0.15,
               env_id="FTI/ForceTracking-v0", **kwargs):
     """Step the vector env and num_envs single envs with the same random actions; compare everything."""
@@ -90,6 +104,11 @@ def test_sub_envs_equal_single_envs_across_autoreset(scenario, path, monkeypatch
     monkeypatch.setattr(BatchedInnerLoop, "small_n", 64 if path == "per_arm" else 0)
     # 300 control steps per episode: 700 steps cross two autoresets of every sub-env
     assert _run_both(scenario, 3, 700, seed=11) == (6, [])
+
+
+def test_every_profile_kind_equals_the_single_env():
+    # the vector env evaluates each kind's array form (fti_env.wall_profile), the single env the scalar methods
+    assert _run_both(PROFILES, len(PROFILES), 320, seed=4)[0] == len(PROFILES)
 
 
 def test_env_arguments_reach_every_sub_env():
