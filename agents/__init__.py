@@ -13,7 +13,8 @@ from gymnasium.envs.registration import register
 
 import fti_env  # noqa: F401  (registers FTI/ForceTracking-v0, which GainTuning runs inside)
 
-register(id="FTI/GainTuning-v0", entry_point="agents.gain_tuning_v0:GainTuningEnv")
+register(id="FTI/GainTuning-v0", entry_point="agents.gain_tuning_v0:GainTuningEnv",
+         vector_entry_point="agents.decision_vector_env:gain_tuning_v0")
 register(id="FTI/GainTuning-v1", entry_point="agents.gain_tuning_v1:GainTuningV1Env",
          vector_entry_point="agents.decision_vector_env:gain_tuning_v1")
 register(id="FTI/Residual-v0", entry_point="agents.residual_v0:ResidualEnv",

@@ -117,21 +117,23 @@ class BatchedGainScheduler:
         self.law = BatchedLeeBuss(num_envs, gs.PAPER_GAINS.m_kg, self.K0_N_PER_M)
         self.window = BatchedFeatures(num_envs, self.action_shape[0], self.n + 1)
         self._action = np.full((num_envs, self.action_shape[0]), math.nan)
+        self.gains: list = [None] * num_envs  # each sub-env's LeeBussGains in force
         self.dt_s = math.nan
 
     @staticmethod
     def _scalar(control_steps_per_decision: int):
         return gs.GainScheduler(control_steps_per_decision)
 
-    def _gains(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(k_f, k_v, b) of each action row, by the scalar schedule's own map."""
+    def _gains(self, ids: np.ndarray, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(k_f, k_v, b) of each action row, by the scalar schedule's own map; the gains kept per sub-env."""
         g = [self.scalar.gains_for(a) for a in actions]
+        for i, x in zip(ids, g):
+            self.gains[i] = x
         return (np.array([x.k_f for x in g]), np.array([x.k_v_s for x in g]), np.array([x.b_n_s_per_m for x in g]))
 
     def reset(self, ids: np.ndarray, obs: np.ndarray, dt_s: float, x_dc_scale_m: float) -> np.ndarray:
         self.dt_s = self.scalar.dt_s = float(dt_s)
-        c = self.scalar.gains_for(np.zeros(self.action_shape))
-        self.law.reset(ids, dt_s, x_dc_scale_m, c.k_f, c.k_v_s, c.b_n_s_per_m)
+        self.law.reset(ids, dt_s, x_dc_scale_m, *self._gains(ids, np.zeros((len(ids), *self.action_shape))))
         self._action[ids] = math.nan
         self.window.reset(ids, obs)
         self.observe(ids, obs)
@@ -139,7 +141,7 @@ class BatchedGainScheduler:
 
     def decide(self, ids: np.ndarray, actions: np.ndarray) -> None:
         self._action[ids] = actions
-        self.law.set_gains(ids, *self._gains(actions))
+        self.law.set_gains(ids, *self._gains(ids, actions))
 
     def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
         return self.law.act(ids, obs)

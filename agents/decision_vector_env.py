@@ -1,11 +1,11 @@
-"""The agents' decision envs (:class:`agents.decision_env.DecisionEnv`: ``FTI/GainTuning-v1``,
-``FTI/Residual-v0``) as native Gymnasium vector envs over the batched plant.
+"""The agents' decision envs (:class:`agents.decision_env.DecisionEnv`: ``FTI/GainTuning-v0``,
+``FTI/GainTuning-v1``, ``FTI/Residual-v0``) as native Gymnasium vector envs over the batched plant.
 
 Sub-env i is the single decision env with seed s + i, bit for bit
-(``tests/test_decision_vector_env.py``): its own *schedule* object (the law and
-features the policy acts through, the same class the single env and
-:class:`agents.policy_controller.PolicyController` run) acts on its own
-observation row at every control step, while the N arms step together in one
+(``tests/test_decision_vector_env.py``): the schedule (the law and features the
+policy acts through) runs batched over the sub-envs (:mod:`agents.batched_schedules`,
+the scalar schedule's arithmetic on arrays; one scalar schedule per sub-env where
+a residual's base law has no batched form), while the N arms step together in one
 :class:`fti_env.vector_env.ForceTrackingVectorEnv`. A sub-env whose episode ends
 inside a decision window stops stepping for the rest of that window, as the
 single env breaks out of it. Next-step autoreset, Gymnasium's seeding (s + i),
@@ -159,7 +159,8 @@ class DecisionVectorEnv(VectorEnv):
             extra = self._step_info(stepped)
             for key, value in extra.items():
                 if key not in final:
-                    final[key] = np.zeros(n, dtype=np.asarray(value).dtype)
+                    dtype = np.asarray(value).dtype
+                    final[key] = np.full(n, None, dtype=object) if dtype == object else np.zeros(n, dtype)
                     final["_" + key] = np.zeros(n, bool)
                 final[key][stepped] = value
                 final["_" + key] = final["_" + key] | was_stepped
@@ -213,6 +214,30 @@ def gain_tuning_v1(num_envs: int, scenario: Any = "random/train", control_steps_
 
     return DecisionVectorEnv(num_envs, lambda n: BatchedGainSchedulerV1(n, control_steps_per_decision), scenario,
                              randomize, render_mode)
+
+
+class GainTuningV0VectorEnv(DecisionVectorEnv):
+    """``FTI/GainTuning-v0`` (:class:`agents.gain_tuning_v0.GainTuningEnv`): v0's fixed terminal penalty and
+    the gains in force in ``info["gains"]`` (a dict per sub-env, an object array)."""
+
+    def _terminal_reward(self, decisions_left: np.ndarray) -> np.ndarray:
+        from agents.gain_tuning_v0 import TERMINAL_PENALTY
+
+        return np.full(len(decisions_left), -TERMINAL_PENALTY)
+
+    def _step_info(self, ids: np.ndarray) -> dict:
+        gains = np.empty(len(ids), dtype=object)
+        gains[:] = [self.schedule.gains[i].to_dict() for i in ids]
+        return {"gains": gains}
+
+
+def gain_tuning_v0(num_envs: int, scenario: Any = "random/train", control_steps_per_decision: int = 10,
+                   render_mode: str | None = None) -> GainTuningV0VectorEnv:
+    """``FTI/GainTuning-v0``'s vector_entry_point."""
+    from agents.batched_schedules import BatchedGainScheduler
+
+    return GainTuningV0VectorEnv(num_envs, lambda n: BatchedGainScheduler(n, control_steps_per_decision), scenario,
+                                 None, render_mode)
 
 
 def residual_v0(num_envs: int, scenario: Any = "random/train", base: str | None = None,

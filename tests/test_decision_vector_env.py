@@ -24,6 +24,7 @@ SHORT_FAMILY = _short_family()
 
 
 @pytest.mark.parametrize("env_id, kwargs", [
+    ("FTI/GainTuning-v0", {"control_steps_per_decision": 10}),
     ("FTI/GainTuning-v1", {"control_steps_per_decision": 10}),
     ("FTI/GainTuning-v1", {"control_steps_per_decision": 7}),  # the last window of an episode is cut short
     ("FTI/Residual-v0", {}),  # seraji_colbaugh:tuned (batched)
