@@ -35,7 +35,7 @@ check-wheel: $(STAMP) ## build the wheel, install it in a fresh venv, run the ma
 	cd $(WHEEL_DIR)/outside && $(WHEEL_DIR)/venv/bin/python -c "import gymnasium as gym, fti; gym.make('FTI/ForceTracking-v0'); gym.make('FTI/GainTuning-v0'); print('wheel: envs ok')"
 	cd $(WHEEL_DIR)/outside && $(WHEEL_DIR)/venv/bin/fti demo --out $(WHEEL_DIR)/outside/demo
 	cd $(WHEEL_DIR)/outside && $(WHEEL_DIR)/venv/bin/fti eval --policy ppo --suite paper --quiet --out $(WHEEL_DIR)/outside/results/ppo.json
-	cd $(WHEEL_DIR)/venv/lib/python3*/site-packages && find fti fti_env agents baselines -type f -newer $(WHEEL_DIR)/installed.stamp -not -name '*.pyc' > $(WHEEL_DIR)/written.txt
+	cd $(WHEEL_DIR)/venv/lib/python3*/site-packages && find fti fti_env agents baselines -type f -newer $(WHEEL_DIR)/installed.stamp -not -name '*.pyc' -not -name '*.nbi' -not -name '*.nbc' > $(WHEEL_DIR)/written.txt
 	test ! -s $(WHEEL_DIR)/written.txt || (echo "check-wheel: a command wrote into the installed package:" && cat $(WHEEL_DIR)/written.txt && exit 1)
 	@echo "check-wheel: ok"
 

@@ -47,6 +47,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from fti_env import inner_loop_kernel as kernel
 from fti_env.validation import ConfigError, as_float, check_keys
 
 ASSET = "arm7.xml"
@@ -56,12 +57,6 @@ N_JOINTS = 7
 R_TOOL = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
 Q_TOOL = np.zeros(4)
 mujoco.mju_mat2Quat(Q_TOOL, R_TOOL.ravel())
-
-# the helpers the inner loop calls every control step, looked up once
-_jacSite, _mulM, _sub3, _addTo3 = mujoco.mj_jacSite, mujoco.mj_mulM, mujoco.mju_sub3, mujoco.mju_addTo3
-_mat2Quat, _subQuat, _rotVecQuat = mujoco.mju_mat2Quat, mujoco.mju_subQuat, mujoco.mju_rotVecQuat
-_scl, _sub, _add, _addTo = mujoco.mju_scl, mujoco.mju_sub, mujoco.mju_add, mujoco.mju_addTo
-_cholFactor, _cholSolve, _dot = mujoco.mju_cholFactor, mujoco.mju_cholSolve, np.dot
 
 # Seed for the start-pose IK (elbow up, wrist bent down toward the wall).
 Q_SEED = np.array([0.0, 0.5, 0.0, 1.6, 0.0, -0.5, 0.0])
@@ -123,49 +118,32 @@ class InnerLoopGains:
 
 
 class InnerLoop:
-    """Differential IK + computed torque; see the module docstring. Gains in 1/s."""
+    """Differential IK + computed torque; see the module docstring. Gains in 1/s. The arithmetic is
+    :mod:`fti_env.inner_loop_kernel` (one compiled call per control step)."""
 
     def __init__(self, model: mujoco.MjModel, gains: InnerLoopGains | None = None):
         self.m = model
         self.site = model.site("tool_tip").id
+        self._idx, self._root, _ = kernel.model_constants(model, self.site)
         self.set_gains(InnerLoopGains() if gains is None else gains)
         self.q_posture = Q_SEED.copy()
-        self._jac = np.zeros((6, model.nv))
-        self._quat = np.zeros(4)
-        self._err = np.zeros(6)
-        self._rot_err = np.zeros(3)
-        self._a = np.zeros((6, 6))
-        self._qd_p = np.zeros(model.nv)
-        self._jqd_p = np.zeros(6)
-        self._qd_cmd = np.zeros(model.nv)
-        self._rhs = np.zeros(6)
-        self._qdd = np.zeros(model.nv)
+        self._work = np.zeros(kernel.N_WORK)
         self._tau = np.zeros(model.nv)
-        self._y = np.zeros(6)
-        self._make_views()
-
-    def _make_views(self) -> None:
-        """Views into the work arrays, and no MjData bound yet (:meth:`_bind` on the first call)."""
-        self._jac_p, self._jac_r, self._jac_t = self._jac[:3], self._jac[3:], self._jac.T
-        self._err_p, self._err_r = self._err[:3], self._err[3:]
-        self._a_flat = self._a.reshape(-1)
         self._d = None
 
     def _bind(self, d: mujoco.MjData) -> None:
         """Keep views of the MjData arrays torques reads (their memory is fixed for the data's life)."""
         self._d = d
-        self._xpos, self._xmat = d.site_xpos[self.site], d.site_xmat[self.site]
-        self._qpos, self._qvel, self._qfrc_bias = d.qpos, d.qvel, d.qfrc_bias
+        self._views = (d.cdof, d.subtree_com[self._root], d.site_xpos[self.site], d.site_xmat[self.site], d.qpos,
+                       d.qvel, d.M, d.qfrc_bias)
 
     def __getstate__(self):
-        """Pickle and copy.deepcopy without the views (a copied view is no longer a view): rebuilt after."""
-        skip = {"_jac_p", "_jac_r", "_jac_t", "_err_p", "_err_r", "_a_flat", "_d", "_xpos", "_xmat", "_qpos",
-                "_qvel", "_qfrc_bias"}
-        return {k: v for k, v in self.__dict__.items() if k not in skip}
+        """Pickle and copy.deepcopy without the views (a copied view is no longer a view): rebound after."""
+        return {k: v for k, v in self.__dict__.items() if k not in ("_d", "_views")}
 
     def __setstate__(self, state):
         self.__dict__.update(state)
-        self._make_views()
+        self._d = None
 
     def set_gains(self, gains: InnerLoopGains) -> None:
         self.gains = gains
@@ -173,8 +151,7 @@ class InnerLoop:
         self.k_v = gains.k_v_per_s
         self.k_null = gains.k_null_per_s
         self.lam2 = gains.damping**2
-        self._lam2_eye = self.lam2 * np.eye(6)
-        self._lam2_eye_flat = self._lam2_eye.reshape(-1)
+        self._par = kernel.make_par(self.k_x, self.k_v, self.k_null, self.lam2, Q_TOOL)
 
     def torques(self, d: mujoco.MjData, p_c: np.ndarray, v_ff: np.ndarray, out: np.ndarray | None = None
                 ) -> np.ndarray:
@@ -182,41 +159,13 @@ class InnerLoop:
         written into ``out`` (a float64 array of nv, e.g. a view of ``d.ctrl``) when given.
 
         Needs the position- and velocity-dependent quantities of ``d`` up to date
-        (after ``mj_step1`` or ``mj_forward``). Written with preallocated arrays
-        and MuJoCo's C helpers: it runs once per control step.
+        (after ``mj_step1`` or ``mj_forward``). MuJoCo clamps the torques to the motors' ctrlrange.
         """
-        # MuJoCo's elementwise helpers where numpy would add a ufunc call's overhead (the same IEEE
-        # operations, so the same bits); np.dot for the products (BLAS); views of d's arrays kept
         if d is not self._d:
             self._bind(d)
-        m = self.m
-        err, qd_p, a, y, qd_cmd, qdd, tau = self._err, self._qd_p, self._a, self._y, self._qd_cmd, self._qdd, self._tau
-        jac, jac_t, err_p = self._jac, self._jac_t, self._err_p
-        quat, rot_err, jqd_p, rhs = self._quat, self._rot_err, self._jqd_p, self._rhs
-        _jacSite(m, d, self._jac_p, self._jac_r, self.site)
-        _sub3(err_p, p_c, self._xpos)
-        _mat2Quat(quat, self._xmat)
-        _subQuat(rot_err, Q_TOOL, quat)  # body-frame rotation to the desired pose
-        _rotVecQuat(self._err_r, rot_err, quat)  # to world frame
-        _scl(err, err, self.k_x)
-        _addTo3(err_p, v_ff)
-        _sub(qd_p, self.q_posture, self._qpos)
-        _scl(qd_p, qd_p, self.k_null)
-        _dot(jac, qd_p, out=jqd_p)
-        _sub(rhs, err, jqd_p)
-        _dot(jac, jac_t, out=a)
-        _addTo(self._a_flat, self._lam2_eye_flat)
-        _cholFactor(a, 0.0)
-        _cholSolve(y, a, rhs)
-        _dot(jac_t, y, out=qd_cmd)
-        _addTo(qd_cmd, qd_p)
-        _sub(qdd, qd_cmd, self._qvel)
-        _scl(qdd, qdd, self.k_v)
-        _mulM(m, d, tau, qdd)
         if out is None:
-            _addTo(tau, self._qfrc_bias)
-            return tau  # MuJoCo clamps it to the motors' ctrlrange
-        _add(out, tau, self._qfrc_bias)
+            out = self._tau
+        kernel.arm_torques(*self._views, p_c, v_ff, self.q_posture, self._par, self._idx, self._work, out)
         return out
 
 

@@ -4,8 +4,8 @@ MuJoCo's batch engine (``mujoco.batch.Batch``, a C++ thread pool over state rows
 
 Each sub-env computes exactly what :class:`fti_env.force_tracking_v0.ForceTrackingEnv`
 computes for one arm, bit for bit: the inner loop is
-:class:`fti_env.arm.InnerLoop` (same gains, read from an instance) written with
-:mod:`fti_env.mj_batched`'s bitwise ports of MuJoCo's C helpers; the physics is
+:class:`fti_env.arm.InnerLoop`'s compiled kernel (:mod:`fti_env.inner_loop_kernel`, same gains,
+run over the rows of the batch); the physics is
 MuJoCo's own; the wall, stiffness and desired-force functions are the scenario's
 own objects, evaluated once per episode on the control grid (``t_k = k T``) or per
 step where they depend on the state. ``tests/test_vector_env.py`` checks the
@@ -38,8 +38,8 @@ import mujoco
 import mujoco.batch
 import numpy as np
 
-from fti_env import mj_batched as mjb
-from fti_env.arm import N_JOINTS, Q_TOOL, InnerLoop, InnerLoopGains, load_model
+from fti_env import inner_loop_kernel as kernel
+from fti_env.arm import N_JOINTS, InnerLoop, InnerLoopGains, load_model
 from fti_env.force_sensor import ForceSensor
 
 VEL = int(mujoco.mjtStage.mjSTAGE_VEL)
@@ -73,7 +73,6 @@ class CpuPhysics:
         self.cvel = b.bind("cvel")
         self.subtree_com = b.bind("subtree_com")
         self.cdof = b.bind("cdof")
-        self._jac = mjb.SiteJacobian(model, self.site)
         self.nl = b.bind("nl")
         self._gear = b.expand("actuator_gear")
         self._bias = b.expand("actuator_biasprm")
@@ -101,82 +100,41 @@ class CpuPhysics:
         """``nstep`` substeps with the controls held, then the position and velocity stages."""
         self.batch.step(ids, nstep=nstep, stage=VEL)
 
-    def site_jacobian(self, ids) -> tuple[np.ndarray, np.ndarray]:
-        """``mj_jacSite`` of the tool tip: (n, 3, nv) translational and rotational Jacobians."""
-        idx = slice(None) if ids is None else ids
-        return self._jac(self.cdof[idx], self.subtree_com[idx], self.site_xpos[idx, self.site])
-
 
 class BatchedInnerLoop:
-    """:class:`fti_env.arm.InnerLoop` on N arms (same gains, same arithmetic, see its docstring).
+    """:class:`fti_env.arm.InnerLoop` on N arms: the same compiled kernel
+    (:func:`fti_env.inner_loop_kernel.rows_torques`, one call for all the arms asked), so every
+    arm computes the bits the single env computes (``tests/test_inner_loop_kernel.py``)."""
 
-    The orientation error and the 6x6 solve take about 25 numpy calls each whatever N is; up to
-    ``small_n`` arms they run as MuJoCo's own C helpers arm by arm instead (5 calls per arm), which
-    is cheaper there (measured in one run, ``paper/fig6``, control steps/s: N = 32 numpy 34.6k vs
-    arm by arm 36.8k, N = 64 45.6k vs 46.4k, N = 128 56.2k vs 52.1k); both give the same bits
-    (``tests/test_vector_env.py`` runs both paths)."""
-
-    small_n = 64
+    small_n = 64  # unused (one kernel for any N): kept until tests/test_vector_env.py drops its monkeypatch
 
     def __init__(self, model: mujoco.MjModel, gains: InnerLoopGains | None = None):
-        self.mass = mjb.MassMatrix(model)
         self._model = model
+        site = model.site("tool_tip").id
+        self._idx, self._root, self._site = kernel.model_constants(model, site)
+        self._work = np.zeros(kernel.N_WORK)
+        self._all = np.zeros(0, np.int64)
         self.set_gains(InnerLoopGains() if gains is None else gains)
 
     def set_gains(self, gains: InnerLoopGains) -> None:
         ref = InnerLoop(self._model, gains)  # the gains and what follows from them have one home
         self.gains = gains
         self.k_x, self.k_v, self.k_null, self.lam2 = ref.k_x, ref.k_v, ref.k_null, ref.lam2
-        self._lam2_eye = ref._lam2_eye
+        self._par = ref._par
 
     def torques(self, phys: CpuPhysics, ids, p_c: np.ndarray, v_ff: np.ndarray, q_posture: np.ndarray) -> np.ndarray:
-        """Joint torques (n, 7) driving each tool to p_c (n, 3) with feed-forward v_ff (n, 3)."""
-        idx = slice(None) if ids is None else ids
-        jacp, jacr = phys.site_jacobian(ids)
-        jac = np.concatenate([jacp, jacr], axis=1)  # (n, 6, nv)
-        jac_t = jac.transpose(0, 2, 1)
-        s = phys.site
-        err = np.empty((jac.shape[0], 6))
-        err[:, :3] = p_c - phys.site_xpos[idx, s]
-        err[:, 3:] = self._rotation_error(phys.site_xmat[idx, s])
-        err *= self.k_x
-        err[:, :3] += v_ff
-        qd_p = (q_posture - phys.qpos[idx]) * self.k_null
-        rhs = err - np.matmul(jac, qd_p[:, :, None])[:, :, 0]
-        a = np.matmul(jac, jac_t)
-        a += self._lam2_eye
-        y = self._solve(a, rhs)
-        qd_cmd = np.matmul(jac_t, y[:, :, None])[:, :, 0]
-        qd_cmd += qd_p
-        qdd = (qd_cmd - phys.qvel[idx]) * self.k_v
-        tau = self.mass.mul(phys.M[idx], qdd)
-        tau += phys.qfrc_bias[idx]
-        return tau
-
-    def _rotation_error(self, xmat: np.ndarray) -> np.ndarray:
-        """World-frame rotation from each tool's orientation (row-major (n, 9)) to the desired one."""
-        n = xmat.shape[0]
-        if n > self.small_n:
-            quat = mjb.mat2quat(xmat)
-            return mjb.rot_vec_quat(mjb.sub_quat(Q_TOOL, quat), quat)
-        out = np.empty((n, 3))
-        q, r = np.empty(4), np.empty(3)
-        for i in range(n):
-            mujoco.mju_mat2Quat(q, xmat[i])
-            mujoco.mju_subQuat(r, Q_TOOL, q)
-            mujoco.mju_rotVecQuat(out[i], r, q)
+        """Joint torques (n, 7) driving each tool to p_c (n, 3) with feed-forward v_ff (n, 3); ``ids`` the
+        sub-envs (a sorted int array) or None for all."""
+        if ids is None:
+            if len(self._all) != phys.num_envs:
+                self._all = np.arange(phys.num_envs, dtype=np.int64)
+            ids = self._all
+        out = np.empty((len(ids), phys.model.nv))
+        kernel.rows_torques(np.asarray(ids, dtype=np.int64), self._site, self._root, phys.cdof, phys.subtree_com,
+                            phys.site_xpos, phys.site_xmat, phys.qpos, phys.qvel, phys.M, phys.qfrc_bias,
+                            np.ascontiguousarray(p_c, dtype=float), np.ascontiguousarray(v_ff, dtype=float),
+                            np.ascontiguousarray(q_posture, dtype=float), self._par, self._idx, self._work, out)
         return out
-
-    def _solve(self, a: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-        """Each 6x6 system by Cholesky, as mju_cholFactor + mju_cholSolve; ``a`` is overwritten."""
-        n = a.shape[0]
-        if n > self.small_n:
-            return mjb.chol_solve(a, rhs)
-        y = np.empty_like(rhs)
-        for i in range(n):
-            mujoco.mju_cholFactor(a[i], 0.0)
-            mujoco.mju_cholSolve(y[i], a[i], rhs[i])
-        return y
 
 
 class SensorBank:
