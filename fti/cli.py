@@ -99,9 +99,13 @@ def cmd_eval(args) -> int:
     if args.scenario and args.suite:
         raise ConfigError("give either --suite or --scenario, not both")
     seeds = cli_args.seeds("--seeds", args.seeds)
+    if args.workers is None:  # the batched plant's physics threads default to every CPU
+        args.workers = (os.cpu_count() or 1) if args.backend == "batched" else 1
     workers = cli_args.workers("--workers", args.workers)
     if args.scenario:
         cli_args.distinct_paths("--scenario", args.scenario)
+    several = len(args.controller) > 1
+    args.controller = args.controller if several else (args.controller[0] if args.controller else None)
     if args.no_normalize and not args.policy:
         raise ConfigError("--no-normalize: applies to learned policies; give them with --policy")
     if args.policy:
@@ -112,10 +116,13 @@ def cmd_eval(args) -> int:
         if repeated:
             raise ConfigError(f"--policy: each training run once; {repeated} name the same model")
     prefix = "policy_raw" if args.no_normalize else "policy"
-    specs = [f"{prefix}:{p}" for p in args.policy] if args.policy else ([args.controller] if args.controller else [])
+    if several:
+        specs = list(args.controller)
+    else:
+        specs = [f"{prefix}:{p}" for p in args.policy] if args.policy else ([args.controller] if args.controller else [])
     if not specs:
         raise ConfigError("give a controller (e.g. lee_buss:tuned) or --policy ppo")
-    if len(specs) > 1 and not args.method:
+    if len(specs) > 1 and not args.method and not several:
         raise ConfigError(f"--method: several policies ({len(specs)}) are the training runs of one method; "
                           "name it, e.g. --method ppo")
     if args.method and len(specs) == 1:
@@ -129,6 +136,8 @@ def cmd_eval(args) -> int:
                       seeds=tuple(seeds or [0]))
     else:
         suite = load_suite(args.suite or "paper")
+    if several:
+        return _eval_each(args, suite, seeds, workers)
     controller = specs if len(specs) > 1 else specs[0]
     if args.shard is not None or args.jsonl is not None:  # one shard into its JSONL (fti.sweep), no results
         from fti.evaluation import plan_jobs
@@ -145,7 +154,11 @@ def cmd_eval(args) -> int:
         return 0
     if args.executor != "local":
         raise ConfigError("--executor: runs shards (--shard i/n --jsonl PATH); merge them with `fti merge`")
-    out = Path(args.out or f"runs/results/{_slug(args.method or specs[0])}__{_slug(suite.name)}.json")
+    if args.out and args.out_dir:
+        raise ConfigError("give either --out or --out-dir, not both")
+    name = _slug(args.method or specs[0])
+    out = Path(args.out or (Path(args.out_dir) / f"{name}.json" if args.out_dir else
+                            f"runs/results/{name}__{_slug(suite.name)}.json"))
     cli_args.output_file("--out", out, suffix=".json",
                          companions=[sidecar(out, "traces.npz"), sidecar(out, "episodes.csv")])
     results, traces = evaluate(controller, suite, seeds=seeds,
@@ -154,6 +167,37 @@ def cmd_eval(args) -> int:
     write_results(results, None if args.no_traces else traces, out)
     print(markdown_table([results]))
     print(f"wrote {out}")
+    return 0
+
+
+def _eval_each(args, suite, seeds, workers) -> int:
+    """``fti eval A B ...``: each controller its own results (as ``fti eval A``, ``fti eval B``), their
+    episodes run together (on the batched backend, one batch)."""
+    from fti.evaluation import evaluate_each, sidecar, write_results
+    from fti.leaderboard import markdown_table
+    from fti_env.validation import ConfigError
+
+    from fti import cli_args
+
+    given = [k for k in ("policy", "method", "shard", "jsonl", "out") if getattr(args, k)]
+    if given:
+        raise ConfigError(f"several controllers: each gets its own results in --out-dir; without "
+                          f"{['--' + k for k in given]} (a learned policy is the controller 'policy:<name>')")
+    repeated = sorted({c for c in args.controller if args.controller.count(c) > 1})
+    if repeated:
+        raise ConfigError(f"controller: each once, {repeated} repeated")
+    folder = cli_args.output_folder("--out-dir", args.out_dir or "runs/results")
+    outs = [folder / (f"{_slug(c)}.json" if args.out_dir else f"{_slug(c)}__{_slug(suite.name)}.json")
+            for c in args.controller]
+    for out in outs:
+        cli_args.output_file("--out-dir", out, suffix=".json",
+                             companions=[sidecar(out, "traces.npz"), sidecar(out, "episodes.csv")])
+    done = evaluate_each(args.controller, suite, seeds=seeds, workers=workers, progress=not args.quiet,
+                         backend=args.backend)
+    for (results, traces), out in zip(done, outs):
+        write_results(results, None if args.no_traces else traces, out)
+    print(markdown_table([r for r, _ in done]))
+    print(f"wrote {len(outs)} results files in {folder}")
     return 0
 
 
@@ -331,7 +375,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("eval", help="evaluate a controller or policy on a suite; write results JSON")
-    s.add_argument("controller", nargs="?", help=_controller_help())
+    s.add_argument("controller", nargs="*", help=_controller_help() + "; several: each its own results "
+                   "(in --out-dir), their episodes run together")
     s.add_argument("--policy", nargs="+", help="a learned policy: ppo, sac (shipped), or a policy .zip; several "
                    ".zip files = the training runs of one method (with --method)")
     s.add_argument("--method", help="the name of a method evaluated as all its training runs (--policy A B ...)")
@@ -340,7 +385,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--suite", help="paper [default], dev, test, or a suite YAML path")
     s.add_argument("--scenario", nargs="+", help="scenario YAML files (instead of --suite)")
     s.add_argument("--seeds", type=int, nargs="+", help="env seeds (default: the suite's)")
-    s.add_argument("--workers", type=int, default=1, help="episodes in parallel (local process pool)")
+    s.add_argument("--workers", type=int, default=None, help="CPUs: pool: episodes in parallel (local process "
+                   "pool) [1]; batched: the batched plant's physics threads [CPU count]")
     s.add_argument("--backend", default="pool", help="pool: episode by episode (--workers processes); "
                    "batched: many episodes at once on the batched plant (same results)")
     s.add_argument("--shard", help="i/n: run only jobs j with j %% n == i, into --jsonl (resumable; fti.sweep)")
@@ -348,6 +394,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--executor", default="local", help="local or ray (RAY_ADDRESS, else a local Ray) for --shard")
     s.add_argument("--no-traces", action="store_true", help="keep no per-episode traces (no .traces NPZ)")
     s.add_argument("--out", help="results JSON path (default runs/results/<controller>__<suite>.json)")
+    s.add_argument("--out-dir", help="several controllers: the folder of their results, <controller>.json each "
+                   "(default runs/results/<controller>__<suite>.json)")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_eval)
 

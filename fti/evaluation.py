@@ -29,6 +29,7 @@ first and moved into place together, results JSON last, mode 0644.
 
 from __future__ import annotations
 
+import copy
 import csv
 import datetime
 import io
@@ -119,12 +120,12 @@ BACKENDS = ("pool", "batched")
 
 
 def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool = False,
-             desc: str = "episodes", backend: str = "pool", batch_size: int = 64) -> list[dict]:
+             desc: str = "episodes", backend: str = "pool", batch_size: int = 1024) -> list[dict]:
     """Run (controller spec, scenario config, seed) jobs; one :func:`run_one` record per job, in job order.
 
     ``backend="pool"``: one episode after another, or a process pool with ``workers > 1``;
-    ``"batched"``: up to ``batch_size`` episodes at once on the batched plant
-    (:mod:`fti.batched_rollout`; episodes grouped by rates and length), the same records."""
+    ``"batched"``: up to ``batch_size`` episodes at once on the batched plant, its physics on
+    ``workers`` threads (:mod:`fti.batched_rollout`; episodes grouped by rates and length), the same records."""
     from tqdm import tqdm
 
     backend = choice("backend", backend, BACKENDS)
@@ -132,7 +133,7 @@ def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool
     bar = tqdm(total=len(jobs), desc=desc, disable=not progress, unit="ep")
     records = []
     if backend == "batched":
-        records = _run_batched(jobs, batch_size, bar)
+        records = _run_batched(jobs, batch_size, bar, workers)
     elif workers > 1 and len(jobs) > 1:
         # spawn, not fork: a forked child of a process that has loaded torch (learned policies) can deadlock
         with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
@@ -147,20 +148,44 @@ def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool
     return records
 
 
-def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar) -> list[dict]:
+class _Controllers:
+    """Fresh controllers by spec, each spec resolved (its files read) once: a copy of an unused template
+    (a learned policy's ``fresh()``, sharing its loaded model; else a deep copy)."""
+
+    def __init__(self):
+        self._templates: dict[str, object] = {}
+
+    def new(self, spec: str):
+        if spec not in self._templates:
+            self._templates[spec] = resolve_controller(spec)
+        template = self._templates[spec]
+        fresh = getattr(template, "fresh", None)
+        if fresh is not None:
+            return fresh()
+        if controller_kind(spec) != "controller":  # a policy without fresh(): loaded again
+            return resolve_controller(spec)
+        return copy.deepcopy(template)
+
+
+def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar, threads: int = 1) -> list[dict]:
     from fti.batched_rollout import run_episodes
 
-    scenarios = [Scenario.from_config(cfg, source=cfg.get("name", "scenario")) for _, cfg, _ in jobs]
+    built: dict[int, Scenario] = {}  # a scenario config shared by several jobs (one per controller) built once
+    for _, cfg, _ in jobs:
+        if id(cfg) not in built:
+            built[id(cfg)] = Scenario.from_config(cfg, source=cfg.get("name", "scenario"))
+    scenarios = [built[id(cfg)] for _, cfg, _ in jobs]
     groups: dict[tuple[int, int], list[int]] = {}
     for i, sc in enumerate(scenarios):  # one batch steps at one rate; similar lengths idle least
         groups.setdefault((sc.control_hz, sc.physics_hz), []).append(i)
     records: list = [None] * len(jobs)
+    controllers = _Controllers()
     for idx in groups.values():
         idx.sort(key=lambda i: scenarios[i].n_control_steps)
         for start in range(0, len(idx), batch_size):
             chunk = idx[start:start + batch_size]
-            traces = run_episodes([resolve_controller(jobs[i][0]) for i in chunk], [scenarios[i] for i in chunk],
-                                  [jobs[i][2] for i in chunk])
+            traces = run_episodes([controllers.new(jobs[i][0]) for i in chunk], [scenarios[i] for i in chunk],
+                                  [jobs[i][2] for i in chunk], nthread=threads)
             for i, trace in zip(chunk, traces):
                 records[i] = episode_record(jobs[i][0], scenarios[i], jobs[i][2], trace)
             bar.update(len(chunk))
@@ -245,7 +270,8 @@ def plan_jobs(controller_specs: str | list[str], suite: Suite, seeds: list[int] 
         resolve_controller(spec)  # fail fast on a bad name or policy file
     seeds = list(suite.seeds if seeds is None else seeds)
     plan = episode_plan(suite, seeds)
-    jobs = [(spec, sc.to_config(), seed) for spec in runs for sc, seed in plan]
+    configs = [sc.to_config() for sc, _ in plan]  # one per plan entry, shared by every run's job
+    jobs = [(spec, cfg, seed) for spec in runs for cfg, (_, seed) in zip(configs, plan)]
     return runs, seeds, plan, jobs
 
 
@@ -265,6 +291,37 @@ def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] |
     name = label or runs[0]
     episodes = (runner or run_jobs)(jobs, workers=workers, progress=progress, desc=f"{name} on {suite.name}",
                                     backend=backend)
+    return _results(name, runs, suite, seeds, plan, episodes, time.perf_counter() - t0, workers)
+
+
+def evaluate_each(controller_specs: list[str], suite: Suite, seeds: list[int] | None = None, workers: int = 1,
+                  progress: bool = True, backend: str = "batched") -> list[tuple[dict, list[dict] | None]]:
+    """:func:`evaluate` of each controller on its own (one results dict each, the same as one ``evaluate``
+    call per controller), their episodes run together in one :func:`run_jobs` call: on the batched
+    plant, one batch of every controller's episodes. ``wall_time_s`` is the joint run's, and
+    ``run_with`` lists the controllers it ran with."""
+    specs = list(controller_specs)
+    if not specs or len(set(specs)) != len(specs):
+        raise ValueError(f"evaluate_each: each controller once, got {specs}")
+    planned = [plan_jobs(spec, suite, seeds) for spec in specs]
+    jobs = [job for p in planned for job in p[3]]
+    workers = max(1, min(workers, len(jobs)))
+    t0 = time.perf_counter()
+    records = run_jobs(jobs, workers=workers, progress=progress, desc=f"{len(specs)} controllers on {suite.name}",
+                       backend=backend)
+    wall_s = time.perf_counter() - t0
+    out, start = [], 0
+    for spec, (runs, run_seeds, plan, own) in zip(specs, planned):
+        res, traces = _results(spec, runs, suite, run_seeds, plan, records[start:start + len(own)], wall_s, workers)
+        res["run_with"] = specs
+        out.append((res, traces))
+        start += len(own)
+    return out
+
+
+def _results(name: str, runs: list[str], suite: Suite, seeds: list[int], plan: list, episodes: list[dict],
+             wall_time_s: float, workers: int) -> tuple[dict, list[dict] | None]:
+    """The results dict of a plan's episode records (in job order) and their traces."""
     for i, ep in enumerate(episodes):
         ep["run"] = i // len(plan)
     traces = [ep.pop("trace") for ep in episodes]
@@ -289,7 +346,7 @@ def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] |
         "versions": software_versions(),
         "git_commit": git_commit(),
         "created_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-        "wall_time_s": time.perf_counter() - t0,
+        "wall_time_s": wall_time_s,
         "workers": workers,
     }
     return results, traces

@@ -3,6 +3,7 @@
 import gymnasium as gym
 import numpy as np
 import pytest
+import yaml
 
 import fti_env  # noqa: F401
 from baselines.registry import make_controller
@@ -24,9 +25,13 @@ def _short(name, duration_s, **changes):
 def test_batched_traces_equal_per_episode_traces():
     scenarios = [_short("paper/fig9", 0.5), _short("paper/fig8", 0.3, wall={
         "x_e_m": 0.4, "stiffness": {"kind": "piecewise", "k_e_n_per_m": [2.0e4, 1.0e4], "switch_times_s": [0.15]}}),
-                 _short("paper/fig6", 0.4, sensor={"noise_std_n": 0.5, "lowpass_hz": 200.0}), _short("paper/fig6", 0.4)]
-    specs = ["lee_buss:tuned", "seraji_colbaugh:tuned", "lee_buss:tuned", "lee_buss:paper"]  # paper gains diverge
-    seeds = [0, 1, 2, 3]
+                 _short("paper/fig6", 0.4, sensor={"noise_std_n": 0.5, "lowpass_hz": 200.0}), _short("paper/fig6", 0.4),
+                 _short("paper/fig9", 0.45), _short("paper/fig6", 0.35)]
+    # batched laws (two lee_buss:tuned in one, the paper gains, which diverge, in another) and, without one,
+    # controllers acting one by one (admittance_pi, pure_impedance)
+    specs = ["lee_buss:tuned", "seraji_colbaugh:tuned", "lee_buss:tuned", "lee_buss:paper", "admittance_pi:tuned",
+             "pure_impedance:paper"]
+    seeds = [0, 1, 2, 3, 4, 5]
     batched = run_episodes([make_controller(s) for s in specs], scenarios, seeds)
     env = gym.make("FTI/ForceTracking-v0", scenario="paper/fig6")
     ended_early = 0
@@ -60,3 +65,34 @@ def test_run_jobs_batched_backend_gives_the_pool_records():
         assert all(np.array_equal(trace_a[k], trace_b[k], equal_nan=True) for k in trace_a)
     with pytest.raises(ConfigError, match="backend"):
         run_jobs(jobs, backend="ray")
+
+
+def test_several_controllers_in_one_batch_give_each_its_own_results(tmp_path):
+    """``fti eval A B --backend batched --out-dir D``: each controller's results file is the one ``fti eval A
+    --backend pool`` writes (but for when it ran), its traces the same arrays."""
+    from fti.cli import main
+    from fti.evaluation import load_traces
+    from fti.leaderboard import read_results
+
+    paths = []
+    for name, sc in (("a", _short("paper/fig9", 0.4)), ("b", _short("paper/fig6", 0.3, sensor={
+            "noise_std_n": 0.5, "lowpass_hz": 200.0}))):
+        path = tmp_path / f"{name}.yaml"
+        path.write_text(yaml.safe_dump(sc.to_config()))
+        paths.append(str(path))
+    specs = ["lee_buss:tuned", "admittance_pi:tuned", "seraji_colbaugh:tuned"]
+    scen = ["--scenario", *paths, "--seeds", "0", "1", "--quiet"]
+    assert main(["eval", *specs, *scen, "--backend", "batched", "--out-dir", str(tmp_path / "batched")]) == 0
+    for spec in specs:
+        ref_path = tmp_path / f"{spec}.json"
+        assert main(["eval", spec, *scen, "--backend", "pool", "--out", str(ref_path)]) == 0
+        got_path = tmp_path / "batched" / f"{spec.replace(':', '-')}.json"
+        ref, got = read_results(ref_path), read_results(got_path)
+        assert got.pop("run_with") == specs
+        for key in ("created_utc", "wall_time_s", "workers", "_path"):
+            ref.pop(key), got.pop(key)
+        assert got == ref
+        for a, b in zip(load_traces(ref_path), load_traces(got_path)):
+            assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k], equal_nan=True) for k in a)
+    assert main(["eval", "lee_buss:tuned", "lee_buss:tuned", *scen]) == 2  # each controller once
+    assert main(["eval", *specs, *scen, "--out", str(tmp_path / "x.json")]) == 2  # one file per controller

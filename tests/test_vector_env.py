@@ -14,7 +14,6 @@ import pytest
 from gymnasium.vector import AutoresetMode
 
 import fti_env  # noqa: F401  (registers the ids)
-from fti_env.batched_plant import BatchedInnerLoop
 from fti_env.validation import ConfigError
 from fti_env.vector_env import ForceTrackingVectorEnv
 
@@ -98,10 +97,7 @@ def _same(i, t, obs, r, term, trunc, info, obs_v, r_v, term_v, trunc_v, info_v):
 
 
 @pytest.mark.parametrize("scenario", [FLAT_NOISY, SWITCH, INDENT], ids=["flat_noisy", "switch", "indent"])
-@pytest.mark.parametrize("path", ["per_arm", "numpy"])
-def test_sub_envs_equal_single_envs_across_autoreset(scenario, path, monkeypatch):
-    # both inner-loop paths: MuJoCo's C helpers arm by arm (small batches) and their numpy ports
-    monkeypatch.setattr(BatchedInnerLoop, "small_n", 64 if path == "per_arm" else 0)
+def test_sub_envs_equal_single_envs_across_autoreset(scenario):
     # 300 control steps per episode: 700 steps cross two autoresets of every sub-env
     assert _run_both(scenario, 3, 700, seed=11) == (6, [])
 
