@@ -4,7 +4,7 @@ A schedule (:class:`agents.gain_schedule.GainScheduler`, its v1
 :class:`agents.gain_tuning_v1.GainSchedulerV1`, :class:`agents.residual_v0.ResidualSchedule`)
 is the law a policy acts through and the features it sees. The batched forms here
 keep the same state as arrays over the sub-envs and do the scalar code's
-arithmetic elementwise in its order (:mod:`agents.batched_laws`), so sub-env i
+arithmetic elementwise in its order (:mod:`baselines.batched_laws`), so sub-env i
 gets the scalar schedule's numbers bit for bit (``tests/test_decision_vector_env.py``).
 What runs once per decision per sub-env (the action's gains: ``10 ** x``,
 ``np.expm1``) goes through the scalar code itself.
@@ -26,7 +26,7 @@ import numpy as np
 
 from agents import gain_schedule as gs
 from agents import gain_tuning_v1 as v1
-from agents.batched_laws import BatchedLeeBuss, batched_law, py_max, py_min, unit_action
+from baselines.batched_laws import BatchedLeeBuss, batched_law, py_max, py_min, unit_action
 from fti_env.observation import IDX, SIZE
 
 _F, _FD, _E = IDX["f_n"], IDX["f_d_n"], IDX["e_f_n"]
@@ -108,13 +108,12 @@ class BatchedGainScheduler:
 
     observation_shape = gs.GainScheduler.observation_shape
     action_shape = gs.GainScheduler.action_shape
-    K0_N_PER_M = gs.PAPER_GAINS.k0_n_per_m  # the k0 (and m) every gain of the map has
 
     def __init__(self, num_envs: int, control_steps_per_decision: int):
         self.scalar = self._scalar(control_steps_per_decision)  # validates; its gains_for maps the actions
         self.n = self.scalar.n
         self.num_envs = num_envs
-        self.law = BatchedLeeBuss(num_envs, gs.PAPER_GAINS.m_kg, self.K0_N_PER_M)
+        self.law = BatchedLeeBuss(num_envs)  # gains per sub-env, by the map
         self.window = BatchedFeatures(num_envs, self.action_shape[0], self.n + 1)
         self._action = np.full((num_envs, self.action_shape[0]), math.nan)
         self.gains: list = [None] * num_envs  # each sub-env's LeeBussGains in force
@@ -124,16 +123,16 @@ class BatchedGainScheduler:
     def _scalar(control_steps_per_decision: int):
         return gs.GainScheduler(control_steps_per_decision)
 
-    def _gains(self, ids: np.ndarray, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(k_f, k_v, b) of each action row, by the scalar schedule's own map; the gains kept per sub-env."""
+    def _gains(self, ids: np.ndarray, actions: np.ndarray) -> list:
+        """The gains of each action row by the scalar schedule's own map, kept per sub-env."""
         g = [self.scalar.gains_for(a) for a in actions]
         for i, x in zip(ids, g):
             self.gains[i] = x
-        return (np.array([x.k_f for x in g]), np.array([x.k_v_s for x in g]), np.array([x.b_n_s_per_m for x in g]))
+        return g
 
     def reset(self, ids: np.ndarray, obs: np.ndarray, dt_s: float, x_dc_scale_m: float) -> np.ndarray:
         self.dt_s = self.scalar.dt_s = float(dt_s)
-        self.law.reset(ids, dt_s, x_dc_scale_m, *self._gains(ids, np.zeros((len(ids), *self.action_shape))))
+        self.law.reset(ids, dt_s, x_dc_scale_m, self._gains(ids, np.zeros((len(ids), *self.action_shape))))
         self._action[ids] = math.nan
         self.window.reset(ids, obs)
         self.observe(ids, obs)
@@ -141,7 +140,7 @@ class BatchedGainScheduler:
 
     def decide(self, ids: np.ndarray, actions: np.ndarray) -> None:
         self._action[ids] = actions
-        self.law.set_gains(ids, *self._gains(ids, actions))
+        self.law.set_gains(ids, self._gains(ids, actions))
 
     def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
         return self.law.act(ids, obs)
@@ -200,7 +199,6 @@ class BatchedGainSchedulerV1(BatchedGainScheduler):
 
     observation_shape = v1.GainSchedulerV1.observation_shape
     action_shape = v1.GainSchedulerV1.action_shape
-    K0_N_PER_M = v1.K0_N_PER_M
 
     def __init__(self, num_envs: int, control_steps_per_decision: int):
         super().__init__(num_envs, control_steps_per_decision)
@@ -220,7 +218,7 @@ class BatchedGainSchedulerV1(BatchedGainScheduler):
 
     def rho(self, ids: np.ndarray, k_e: np.ndarray) -> np.ndarray:
         law = self.law
-        return (1.0 + law.k0_n_per_m * law.k_f[ids]) * k_e * self.dt_s / (2.0 * law.b_n_s_per_m[ids])
+        return (1.0 + law.k0_n_per_m[ids] * law.k_f[ids]) * k_e * self.dt_s / (2.0 * law.b_n_s_per_m[ids])
 
     def features(self, ids):
         o = np.empty((len(ids), v1.N_FEATURES), np.float32)
@@ -239,7 +237,7 @@ class BatchedGainSchedulerV1(BatchedGainScheduler):
 
 class BatchedResidual:
     """:class:`agents.residual_v0.ResidualSchedule` over ``num_envs`` sub-envs; its base law batched
-    (:func:`agents.batched_laws.batched_law`), or None if it has no batched form."""
+    (:func:`baselines.batched_laws.batched_law`), or None if it has no batched form."""
 
     def __init__(self, num_envs: int, scalar, base_law):
         self.scalar = scalar

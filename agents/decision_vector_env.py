@@ -26,7 +26,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from agents.batched_laws import py_min
+from baselines.batched_laws import py_min
 from agents.decision_env import WORST_DECISION_REWARD
 from fti_env.safety import SAFETY_FACTOR
 from fti_env.validation import ConfigError, as_int

@@ -10,7 +10,7 @@ until the batch's longest episode ends. Each step's info is recorded as whole ro
 trace is its column, cut at its length.
 
 Controllers: the controllers of one law and gains that has a batched form
-(:func:`agents.batched_laws.batched_law`: the scalar law's arithmetic elementwise,
+(:func:`baselines.batched_laws.batched_law`: the scalar law's arithmetic elementwise,
 the same bits, checked against the scalar ``act`` and ``trace`` in its tests) act
 together, one numpy call per operation for all of them; any other controller or
 learned policy is its own object, acting on its own observation row, unchanged.
@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from agents.batched_laws import batched_law
+from baselines.batched_laws import batched_law
 from fti.rollout import INFO_KEYS, Trace
 from fti_env.scenario import Scenario
 from fti_env.validation import ConfigError
@@ -47,7 +47,7 @@ class _PerEnv:
 
 def _laws(controllers: list, dt_s: float, x_dc_scale_m: float) -> list[tuple[np.ndarray, object]]:
     """(member sub-envs, law) pairs: the controllers of one class and gains as one batched law where
-    :func:`agents.batched_laws.batched_law` has one (reset for the episode), the rest one by one."""
+    :func:`baselines.batched_laws.batched_law` has one (reset for the episode), the rest one by one."""
     by_law: dict[tuple, list[int]] = {}
     for i, c in enumerate(controllers):
         by_law.setdefault((type(c), getattr(c, "gains", None)), []).append(i)

@@ -67,9 +67,9 @@ def test_sub_envs_equal_single_decision_envs(env_id, kwargs):
 
 @pytest.mark.parametrize("spec", ["lee_buss:tuned", "seraji_colbaugh:tuned", "seraji_colbaugh:default"])
 def test_batched_laws_equal_the_scalar_laws(spec):
-    """agents.batched_laws on the observations of N single envs each run by its scalar law: the same actions and
+    """baselines.batched_laws on the observations of N single envs each run by its scalar law: the same actions and
     trace values at every control step (the scalar law is the reference; sub-envs end at different steps)."""
-    from agents.batched_laws import batched_law
+    from baselines.batched_laws import batched_law
     from baselines.registry import make_controller
 
     n = 4

@@ -1,20 +1,23 @@
 """Classical laws for N sub-envs at once, bit for bit the scalar laws of :mod:`baselines`.
 
-The decision vector env (:mod:`agents.decision_vector_env`) runs one law per
-sub-env at every control step; a Python object per sub-env costs more than the
-batched plant's step. :class:`BatchedLeeBuss` (:class:`baselines.lee_buss.LeeBuss`)
-and :class:`BatchedSerajiColbaugh` (:class:`baselines.seraji_colbaugh.SerajiColbaugh`)
+The decision vector env (:mod:`agents.decision_vector_env`) and the batched
+evaluation (:mod:`fti.batched_rollout`) run one law per sub-env at every control
+step; a Python object per sub-env costs more than the batched plant's step.
+:class:`BatchedLeeBuss` (:class:`baselines.lee_buss.LeeBuss`) and
+:class:`BatchedSerajiColbaugh` (:class:`baselines.seraji_colbaugh.SerajiColbaugh`)
 hold each law's state as arrays over the sub-envs and do the scalar law's
 arithmetic elementwise, in the scalar code's order, so each row gets the same
-IEEE doubles (``tests/test_decision_vector_env.py`` checks it against the single
-envs). Where the scalar code uses Python's ``min``/``max`` (NaN and ties resolve
-by argument order, not as ``np.minimum``) :func:`py_min`/:func:`py_max` follow it;
-transcendental calls stay per element through the scalar code's own function
-(``np.expm1`` on a scalar), once per decision; small matrix products use the
-same numpy (BLAS) kernels stacked.
+IEEE doubles (``tests/test_decision_vector_env.py`` checks them against the
+scalar laws). Gains, filter coefficients and the reset state come from a scalar
+controller object (its ``set_gains``/``reset``), not recomputed here. Where the
+scalar code uses Python's ``min``/``max`` (NaN and ties resolve by argument
+order, not as ``np.minimum``) :func:`py_min`/:func:`py_max` follow it; small
+matrix products use the same numpy (BLAS) kernels, stacked.
 
 Methods take ``ids`` (the sub-envs, an index array) and the rows of those
-sub-envs; :func:`batched_law` gives the batched form of a law or None (the caller
+sub-envs: ``reset(ids, dt_s, x_dc_scale_m)``, ``act(ids, obs) -> float32 actions``
+(sets ``x_dc[ids]``), ``trace(ids) -> {key: array}`` (the scalar ``trace()``'s
+keys). :func:`batched_law` gives the batched form of a law or None (the caller
 then keeps one scalar law per sub-env).
 """
 
@@ -25,7 +28,6 @@ import math
 import numpy as np
 
 from baselines.controller import Controller
-from baselines.impedance_filter import ImpedanceFilter
 from baselines.lee_buss import K_GUARD_M, LeeBuss, LeeBussGains
 from baselines.seraji_colbaugh import SerajiColbaugh
 from fti_env.observation import IDX
@@ -55,37 +57,52 @@ def _obs64(obs: np.ndarray, idx: int) -> np.ndarray:
 
 
 class BatchedLeeBuss:
-    """:class:`baselines.lee_buss.LeeBuss` (ZOH filter) over ``num_envs`` sub-envs; gains per sub-env."""
+    """:class:`baselines.lee_buss.LeeBuss` (ZOH filter) over ``num_envs`` sub-envs, gains per sub-env.
 
-    def __init__(self, num_envs: int, m_kg: float, k0_n_per_m: float):
+    ``gains``: every sub-env's preset, or None (then ``reset`` and ``set_gains`` take one per sub-env). The
+    filter's coefficients come from a scalar ``LeeBuss``: its ``set_gains`` builds the
+    :class:`baselines.impedance_filter.ImpedanceFilter` whose ``phi``/``gamma`` the sub-env then uses."""
+
+    def __init__(self, num_envs: int, gains: LeeBussGains | None = None):
         n = num_envs
-        self.m_kg, self.k0_n_per_m = m_kg, k0_n_per_m
+        self.gains = gains
+        self._template: LeeBuss | None = None
         self.dt_s, self.x_dc_scale_m = math.nan, 0.2
         z = lambda: np.zeros(n)  # noqa: E731
-        self.k_f, self.k_v_s, self.b_n_s_per_m = z(), z(), z()
-        self.p01, self.p11, self.g0, self.g1 = z(), z(), z(), z()  # Phi = [[1, p01], [0, p11]], Gamma = [g0, g1]
+        self.k0_n_per_m, self.k_f, self.k_v_s, self.b_n_s_per_m = z(), z(), z(), z()
+        self.p00, self.p01, self.p10, self.p11, self.g0, self.g1 = z(), z(), z(), z(), z(), z()
         self.fx, self.fv = z(), z()  # the filter state
         self.x_dc, self.alpha = z(), z()
         self.k_t = np.full(n, math.nan)
         self.started = np.zeros(n, bool)
 
-    def set_gains(self, ids: np.ndarray, k_f, k_v_s, b_n_s_per_m) -> None:
-        """:meth:`LeeBuss.set_gains` (the filter state kept): the k = 0 ZOH filter's closed form of
-        :class:`baselines.impedance_filter.ImpedanceFilter` for each sub-env's b."""
-        b = np.asarray(b_n_s_per_m, np.float64) + np.zeros(len(ids))
-        a = b / self.m_kg
-        q = -np.array([np.expm1(u) for u in -a * self.dt_s])  # the scalar filter's np.expm1 on each
-        self.k_f[ids], self.k_v_s[ids], self.b_n_s_per_m[ids] = k_f, k_v_s, b
-        self.p01[ids], self.p11[ids] = q / a, 1.0 - q
-        self.g0[ids], self.g1[ids] = (self.dt_s - q / a) / b, q / b
+    def set_gains(self, ids: np.ndarray, gains: list[LeeBussGains]) -> None:
+        """:meth:`LeeBuss.set_gains` of each sub-env in ``ids`` (its filter state kept)."""
+        t = self._template
+        rows = []
+        for g in gains:
+            if g.discretization != "zoh":
+                raise ValueError(f"gains.discretization: the batched law runs 'zoh' only, got {g.discretization!r}")
+            t.set_gains(g)
+            p, gm = t.filter.phi, t.filter.gamma
+            rows.append((g.k0_n_per_m, g.k_f, g.k_v_s, g.b_n_s_per_m, p[0, 0], p[0, 1], p[1, 0], p[1, 1], gm[0], gm[1]))
+        cols = np.array(rows, dtype=np.float64).reshape(len(rows), 10).T
+        (self.k0_n_per_m[ids], self.k_f[ids], self.k_v_s[ids], self.b_n_s_per_m[ids], self.p00[ids], self.p01[ids],
+         self.p10[ids], self.p11[ids], self.g0[ids], self.g1[ids]) = cols
 
-    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float, k_f, k_v_s, b_n_s_per_m) -> None:
-        """:meth:`Controller.reset` with these gains: the filter at rest at 0 until the first step."""
+    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float, gains: list[LeeBussGains] | None = None) -> None:
+        """:meth:`Controller.reset` of the sub-envs ``ids`` with ``gains`` (one per sub-env; default the preset):
+        the filter at rest at 0 until the first step puts it at the tool."""
+        gains = [self.gains] * len(ids) if gains is None else list(gains)
+        if self._template is None or float(dt_s) != self.dt_s:
+            self._template = LeeBuss(gains[0] if gains else LeeBussGains())
+            self._template.reset(dt_s, x_dc_scale_m)
         self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
         self.fx[ids] = self.fv[ids] = self.x_dc[ids] = self.alpha[ids] = 0.0
         self.k_t[ids] = math.nan
         self.started[ids] = False
-        self.set_gains(ids, k_f, k_v_s, b_n_s_per_m)
+        if gains:
+            self.set_gains(ids, gains)
 
     def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
         """:meth:`LeeBuss.compute_x_dc` (sets ``x_dc``); returns :meth:`Controller.act`'s action."""
@@ -97,11 +114,11 @@ class BatchedLeeBuss:
             self.started[j] = True
         f = _obs64(obs, _F)
         alpha = self.k_f[ids] * _obs64(obs, _E) + self.k_v_s[ids] * _obs64(obs, _DE)
-        k_x_dc = self.k0_n_per_m * alpha
+        k_x_dc = self.k0_n_per_m[ids] * alpha
         w = f - k_x_dc
         x, v = self.fx[ids], self.fv[ids]
-        x_new = 1.0 * x + self.p01[ids] * v + self.g0[ids] * w  # ImpedanceFilter.step, zoh
-        self.fv[ids] = 0.0 * x + self.p11[ids] * v + self.g1[ids] * w
+        x_new = self.p00[ids] * x + self.p01[ids] * v + self.g0[ids] * w  # ImpedanceFilter.step, zoh
+        self.fv[ids] = self.p10[ids] * x + self.p11[ids] * v + self.g1[ids] * w
         self.fx[ids] = x_new
         with np.errstate(divide="ignore", invalid="ignore"):
             self.k_t[ids] = np.where(np.abs(x_new) > K_GUARD_M, k_x_dc / x_new, math.nan)
@@ -110,19 +127,8 @@ class BatchedLeeBuss:
         return unit_action(x_new, self.x_dc_scale_m)
 
     def trace(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        """:meth:`LeeBuss.trace`."""
         return {"x_dc_m": self.x_dc[ids], "k_t_n_per_m": self.k_t[ids], "alpha": self.alpha[ids]}
-
-
-class FixedLeeBuss(BatchedLeeBuss):
-    """A preset :class:`LeeBuss` (one gain set for every sub-env), e.g. a residual policy's base."""
-
-    def __init__(self, num_envs: int, gains: LeeBussGains):
-        super().__init__(num_envs, gains.m_kg, gains.k0_n_per_m)
-        self.gains = gains
-
-    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:  # type: ignore[override]
-        g = self.gains
-        super().reset(ids, dt_s, x_dc_scale_m, g.k_f, g.k_v_s, g.b_n_s_per_m)
 
 
 class BatchedSerajiColbaugh:
@@ -133,28 +139,28 @@ class BatchedSerajiColbaugh:
 
     def __init__(self, num_envs: int, gains):
         n = num_envs
-        self.gains = g = gains
+        self.gains = gains
+        self._template = SerajiColbaugh(gains)  # its reset state is every sub-env's
         self.dt_s, self.x_dc_scale_m = math.nan, 0.2
-        self.p0_diag = np.array([g.sigma_k0_n_per_m**2, g.sigma_c0_n**2])
-        self.sigma_f2 = g.sigma_f_n**2
+        self.sigma_f2 = gains.sigma_f_n**2
         self.P = np.zeros((n, 2, 2))
         self.theta = np.zeros((n, 2))
         self.x0 = np.full(n, math.nan)
         self.x_r = np.full(n, math.nan)
         self.fx, self.fv = np.zeros(n), np.zeros(n)
         self.x_dc = np.zeros(n)
-        self._filter = None
 
     def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:
-        g = self.gains
-        if self._filter is None or dt_s != self.dt_s:
-            self._filter = ImpedanceFilter(g.m_kg, g.b_n_s_per_m, g.k_n_per_m, float(dt_s), g.discretization)
-            self.Q = float(dt_s) * np.diag([g.q_k_n_per_m_sqrt_s**2, g.q_c_n_sqrt_s**2])
+        t = self._template
+        if float(dt_s) != self.dt_s:
+            t.reset(dt_s, x_dc_scale_m)
+            self.p0_diag, self.Q, self.phi, self.gamma = t.p0_diag, t.Q, t.filter.phi, t.filter.gamma
         self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
-        self.P[ids] = np.diag(self.p0_diag)
-        self.theta[ids] = (g.k_e0_n_per_m, 0.0)
-        self.x0[ids] = self.x_r[ids] = math.nan
-        self.fx[ids] = self.fv[ids] = self.x_dc[ids] = 0.0
+        self.P[ids] = t.P
+        self.theta[ids] = t.theta
+        self.x0[ids], self.x_r[ids] = t.x0, t.x_r
+        self.fx[ids], self.fv[ids] = t.filter.x, t.filter.v
+        self.x_dc[ids] = 0.0
 
     def _rls_update(self, ids: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
         g = self.gains
@@ -195,7 +201,7 @@ class BatchedSerajiColbaugh:
         th = self.theta[ids]
         x_r = (self.x0[ids] - th[:, 1] / th[:, 0]) + _obs64(obs, _FD) / th[:, 0]
         self.x_r[ids] = x_r
-        p, gm = self._filter.phi, self._filter.gamma
+        p, gm = self.phi, self.gamma
         w = _obs64(obs, _E)
         ex, ev = self.fx[ids], self.fv[ids]
         e = p[0, 0] * ex + p[0, 1] * ev + gm[0] * w  # ImpedanceFilter.step, zoh
@@ -213,10 +219,10 @@ class BatchedSerajiColbaugh:
 
 
 def batched_law(controller: Controller, num_envs: int):
-    """The batched form of a preset law (``FixedLeeBuss``, ``BatchedSerajiColbaugh``), or None where there is
-    none (another law, or a non-ZOH filter): the caller then runs one scalar law per sub-env."""
+    """The batched form of a law with its gains (``BatchedLeeBuss``, ``BatchedSerajiColbaugh``), or None where
+    there is none (another law, or a non-ZOH filter): the caller then runs one scalar law per sub-env."""
     if type(controller) is LeeBuss and controller.gains.discretization == "zoh":
-        return FixedLeeBuss(num_envs, controller.gains)
+        return BatchedLeeBuss(num_envs, controller.gains)
     if type(controller) is SerajiColbaugh and controller.gains.discretization == "zoh":
         return BatchedSerajiColbaugh(num_envs, controller.gains)
     return None
