@@ -69,12 +69,21 @@ class PolicyController:
 
     name = "policy"
 
-    def __init__(self, model, obs_normalizer, schedule, label: str):
+    def __init__(self, model, obs_normalizer, schedule, label: str, make_schedule=None):
         self.model = model
         self.normalizer = obs_normalizer
         self.schedule = schedule
         self.n = schedule.n
         self.label = label
+        self._make_schedule = make_schedule
+
+    def fresh(self) -> "PolicyController":
+        """A new controller of the same policy for another episode: the loaded model and normaliser shared
+        (``predict`` is deterministic and reads only), a schedule of its own."""
+        import copy
+
+        schedule = self._make_schedule() if self._make_schedule is not None else copy.deepcopy(self.schedule)
+        return PolicyController(self.model, self.normalizer, schedule, self.label, self._make_schedule)
 
     def reset(self, dt_s: float, x_dc_scale_m: float) -> None:
         self._dt_s, self._x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
@@ -105,12 +114,15 @@ def controller_for_model(env_id: str, model, obs_normalizer, env_kwargs: dict, l
     """The controller of a model trained on ``env_id`` with ``env_kwargs``."""
     if env_id not in SCHEDULES:
         raise ConfigError(f"policy: env id {env_id!r} is not one of {sorted(SCHEDULES)}")
-    schedule = SCHEDULES[env_id](env_kwargs)
+    def make_schedule():
+        return SCHEDULES[env_id](env_kwargs)
+
+    schedule = make_schedule()
     obs_shape, act_shape = schedule.observation_shape, schedule.action_shape
     if model.observation_space.shape != obs_shape or model.action_space.shape != act_shape:
         raise ConfigError(f"policy: {label}: the model was trained for observations {model.observation_space.shape}"
                           f" and actions {model.action_space.shape}; {env_id} needs {obs_shape} and {act_shape}")
-    return PolicyController(model, obs_normalizer, schedule, label)
+    return PolicyController(model, obs_normalizer, schedule, label, make_schedule)
 
 
 class _ZooLoader(yaml.SafeLoader):

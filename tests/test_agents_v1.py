@@ -209,3 +209,30 @@ def test_residual_trains_on_the_vector_env_or_randomised_on_dummy_vec_env(tmp_pa
     monitors = sorted(p.name for p in (tmp_path / "run" / "monitor").iterdir())
     # randomised: one Monitor CSV per DummyVecEnv sub-env; else the native vector env's VecMonitor file
     assert monitors == (["0.monitor.csv", "1.monitor.csv"] if randomize else ["vec.monitor.csv"])
+
+
+def test_fresh_policy_controller_shares_the_model_and_replays_the_loaded_one():
+    """PolicyController.fresh (for fti eval: one load, a controller per episode): the same model and normaliser
+    objects, its own schedule, and the same actions as a freshly loaded controller on the same episode."""
+    from agents.policy_controller import load_policy_controller
+
+    def play(controller):
+        env = gym.make("FTI/ForceTracking-v0", scenario="paper/fig6").unwrapped
+        obs, _ = env.reset(seed=1)
+        controller.reset(env.dt, env.x_dc_scale_m)
+        out = []
+        for _ in range(60):
+            a = controller.act(obs)
+            out.append(a.copy())
+            obs, _, term, trunc, _ = env.step(a)
+            if term or trunc:
+                break
+        return np.array(out)
+
+    loaded = load_policy_controller("ppo")
+    first = play(loaded)
+    again = loaded.fresh()
+    assert again.model is loaded.model and again.normalizer is loaded.normalizer
+    assert again.schedule is not loaded.schedule
+    assert np.array_equal(play(again), first)
+    assert np.array_equal(play(load_policy_controller("ppo")), first)
