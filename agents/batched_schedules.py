@@ -123,16 +123,17 @@ class BatchedGainScheduler:
     def _scalar(control_steps_per_decision: int):
         return gs.GainScheduler(control_steps_per_decision)
 
-    def _gains(self, ids: np.ndarray, actions: np.ndarray) -> list:
-        """The gains of each action row by the scalar schedule's own map, kept per sub-env."""
+    def _set_gains(self, ids: np.ndarray, actions: np.ndarray) -> None:
+        """The law's gains for each action row, by the scalar schedule's own map (kept per sub-env)."""
         g = [self.scalar.gains_for(a) for a in actions]
         for i, x in zip(ids, g):
             self.gains[i] = x
-        return g
+        self.law.set_gains(ids, g)
 
     def reset(self, ids: np.ndarray, obs: np.ndarray, dt_s: float, x_dc_scale_m: float) -> np.ndarray:
         self.dt_s = self.scalar.dt_s = float(dt_s)
-        self.law.reset(ids, dt_s, x_dc_scale_m, self._gains(ids, np.zeros((len(ids), *self.action_shape))))
+        self.law.reset(ids, dt_s, x_dc_scale_m, [])
+        self._set_gains(ids, np.zeros((len(ids), *self.action_shape)))
         self._action[ids] = math.nan
         self.window.reset(ids, obs)
         self.observe(ids, obs)
@@ -140,7 +141,7 @@ class BatchedGainScheduler:
 
     def decide(self, ids: np.ndarray, actions: np.ndarray) -> None:
         self._action[ids] = actions
-        self.law.set_gains(ids, self._gains(ids, actions))
+        self._set_gains(ids, actions)
 
     def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
         return self.law.act(ids, obs)
@@ -207,6 +208,11 @@ class BatchedGainSchedulerV1(BatchedGainScheduler):
     @staticmethod
     def _scalar(control_steps_per_decision: int):
         return v1.GainSchedulerV1(control_steps_per_decision)
+
+    def _set_gains(self, ids, actions):
+        """v1's map (:func:`agents.gain_tuning_v1.gain_values`, what its ``gains_for`` runs) over the rows."""
+        k_f, k_v_s, b = v1.gain_values(actions, self.dt_s)
+        self.law.set_gain_values(ids, gs.PAPER_GAINS.m_kg, v1.K0_N_PER_M, k_f, k_v_s, b)
 
     def reset(self, ids, obs, dt_s, x_dc_scale_m):
         self.k_e.reset(ids)

@@ -74,6 +74,17 @@ def _axis(u: float, ends: tuple[float, float, float]) -> float:
     return 10.0 ** (centre + u * ((high - centre) if u >= 0 else (centre - low)))
 
 
+def gain_values(actions: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """v1's action map, row by row: (k_f, k_v_s, b_n_s_per_m) of each action (rows of 3, clipped to [-1, 1]) at
+    control period ``dt_s``; k0 and m are :data:`K0_N_PER_M` and the paper's."""
+    a = np.clip(actions, -1.0, 1.0)
+    loop = np.array([_axis(u, AXES["loop_gain"]) for u in a[:, 0]])
+    rho = np.array([_axis(u, AXES["rho"]) for u in a[:, 1]])
+    k_v_s = np.array([_axis(u, AXES["k_v_s"]) for u in a[:, 2]])
+    b = loop * K_E_PRIOR_N_PER_M * dt_s / (2.0 * rho)
+    return (loop - 1.0) / K0_N_PER_M, k_v_s, b
+
+
 class StiffnessEstimate:
     """Online k_e (N/m): forgotten least squares of f on x in contact, regularised to the prior."""
 
@@ -122,12 +133,9 @@ class GainSchedulerV1(GainScheduler):
         self.k_e = StiffnessEstimate()
 
     def gains_for(self, action) -> LeeBussGains:
-        a = np.clip(np.asarray(action, dtype=np.float64).reshape(-1), -1.0, 1.0)
-        loop = _axis(a[0], AXES["loop_gain"])
-        rho = _axis(a[1], AXES["rho"])
-        b = loop * K_E_PRIOR_N_PER_M * self.dt_s / (2.0 * rho)
-        return LeeBussGains(m_kg=PAPER_GAINS.m_kg, k0_n_per_m=K0_N_PER_M, k_f=(loop - 1.0) / K0_N_PER_M,
-                            k_v_s=_axis(a[2], AXES["k_v_s"]), b_n_s_per_m=b)
+        k_f, k_v_s, b = gain_values(np.asarray(action, dtype=np.float64).reshape(1, -1), self.dt_s)
+        return LeeBussGains(m_kg=PAPER_GAINS.m_kg, k0_n_per_m=K0_N_PER_M, k_f=k_f[0], k_v_s=k_v_s[0],
+                            b_n_s_per_m=b[0])
 
     def rho(self) -> float:
         """The loop speed of the gains in force over the rule's limit, on the estimated wall."""

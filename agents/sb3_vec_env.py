@@ -96,10 +96,11 @@ class Sb3VecEnv(VecEnv):
             if key.startswith("_"):
                 continue
             mask = info.get("_" + key)
-            for i in range(self.num_envs):
-                if mask is None or mask[i]:
-                    v = values[i]
-                    out[i][key] = v.item() if isinstance(v, np.generic) else v
+            # a 1-D array's tolist() gives each element as v.item() would (objects as they are)
+            rows = values.tolist() if isinstance(values, np.ndarray) and values.ndim == 1 else [
+                v.item() if isinstance(v, np.generic) else v for v in values]
+            for i in (range(self.num_envs) if mask is None else np.flatnonzero(mask).tolist()):
+                out[i][key] = rows[i]
         return out
 
 

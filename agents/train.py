@@ -13,10 +13,10 @@ never reads: ``eval_freq`` (env steps between evaluations), ``n_eval_episodes`` 
 A run writes ``runs/<algo>/<id>/`` (id ``seed<seed>`` unless ``--run-dir``):
 ``config.yml`` (the run record: algo, seed, env id, the env's settings and fti's),
 ``versions.json``, ``monitor/`` (``Monitor`` CSVs; an env id with a native vector env, its
-``vector_entry_point``, trains on it through :mod:`agents.sb3_vec_env`, else, and always with
-``randomize``, on SB3's ``DummyVecEnv``), ``tb/`` (TensorBoard: SB3's scalars
-plus, at every evaluation, ``fti/force_rmse_n``, ``fti/score``, ``fti/failure_rate`` and
-``fti/termination/<reason>`` on the eval scenarios), ``curves.jsonl`` (the same numbers,
+``vector_entry_point`` (every id here), trains on it through :mod:`agents.sb3_vec_env`, else,
+and always with ``randomize``, on SB3's ``DummyVecEnv``; ``summary.json``'s ``vec_env`` says
+which), ``tb/`` (TensorBoard: SB3's scalars plus, at every evaluation, ``fti/force_rmse_n``,
+``fti/score``, ``fti/failure_rate`` and ``fti/termination/<reason>`` on the eval scenarios), ``curves.jsonl`` (the same numbers,
 one line per evaluation, for :mod:`agents.learning_curves`), ``checkpoints/``
 (with VecNormalize statistics), ``best/`` (the best model by mean score, with its
 VecNormalize statistics and record), ``model.zip`` + ``vecnormalize.pkl`` (final) and
@@ -189,9 +189,11 @@ def train(algo: str, config_path: Path, evaluator: Evaluator | None = None, seed
         (run / "monitor").mkdir(exist_ok=True)
         venv = VecMonitor(make_sb3_vec_env(env_id, n_envs, seed=seed, env_kwargs=env_kwargs),
                           filename=str(run / "monitor" / "vec"))
+        vec_env = "native"
     else:
         venv = make_vec_env(env_id, n_envs=n_envs, seed=seed, env_kwargs=env_kwargs, vec_env_cls=DummyVecEnv,
                             monitor_dir=str(run / "monitor"))
+        vec_env = "dummy"
     norm = cfg.get("normalize", False)
     ckpt = _latest_checkpoint(run) if resume else None
     if norm is not False:
@@ -231,7 +233,8 @@ def train(algo: str, config_path: Path, evaluator: Evaluator | None = None, seed
     finally:
         if tracker is not None:
             tracker.finish()
-    summary = {"algo": algo, "env_id": env_id, "seed": seed, "timesteps": int(model.num_timesteps),
+    summary = {"algo": algo, "env_id": env_id, "seed": seed, "n_envs": n_envs, "vec_env": vec_env,
+               "timesteps": int(model.num_timesteps),
                "trained_this_call": remaining, "wall_time_s": wall, "fps": remaining / wall if wall > 0 else None,
                "final_eval": final, "best_eval_score": metrics.best if metrics is not None and np.isfinite(metrics.best) else None}
     (run / "summary.json").write_text(json.dumps(summary, indent=1))

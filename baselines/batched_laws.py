@@ -28,6 +28,7 @@ import math
 import numpy as np
 
 from baselines.controller import Controller
+from baselines.impedance_filter import ImpedanceFilter
 from baselines.lee_buss import K_GUARD_M, LeeBuss, LeeBussGains
 from baselines.seraji_colbaugh import SerajiColbaugh
 from fti_env.observation import IDX
@@ -59,14 +60,13 @@ def _obs64(obs: np.ndarray, idx: int) -> np.ndarray:
 class BatchedLeeBuss:
     """:class:`baselines.lee_buss.LeeBuss` (ZOH filter) over ``num_envs`` sub-envs, gains per sub-env.
 
-    ``gains``: every sub-env's preset, or None (then ``reset`` and ``set_gains`` take one per sub-env). The
-    filter's coefficients come from a scalar ``LeeBuss``: its ``set_gains`` builds the
-    :class:`baselines.impedance_filter.ImpedanceFilter` whose ``phi``/``gamma`` the sub-env then uses."""
+    ``gains``: every sub-env's preset, or None (then ``reset`` and ``set_gains`` take one per sub-env). Each
+    sub-env's filter coefficients are the ``phi``/``gamma`` of the scalar
+    :class:`baselines.impedance_filter.ImpedanceFilter` that ``LeeBuss`` builds for its gains."""
 
     def __init__(self, num_envs: int, gains: LeeBussGains | None = None):
         n = num_envs
         self.gains = gains
-        self._template: LeeBuss | None = None
         self.dt_s, self.x_dc_scale_m = math.nan, 0.2
         z = lambda: np.zeros(n)  # noqa: E731
         self.k0_n_per_m, self.k_f, self.k_v_s, self.b_n_s_per_m = z(), z(), z(), z()
@@ -78,25 +78,31 @@ class BatchedLeeBuss:
 
     def set_gains(self, ids: np.ndarray, gains: list[LeeBussGains]) -> None:
         """:meth:`LeeBuss.set_gains` of each sub-env in ``ids`` (its filter state kept)."""
-        t = self._template
-        rows = []
         for g in gains:
             if g.discretization != "zoh":
                 raise ValueError(f"gains.discretization: the batched law runs 'zoh' only, got {g.discretization!r}")
-            t.set_gains(g)
-            p, gm = t.filter.phi, t.filter.gamma
-            rows.append((g.k0_n_per_m, g.k_f, g.k_v_s, g.b_n_s_per_m, p[0, 0], p[0, 1], p[1, 0], p[1, 1], gm[0], gm[1]))
-        cols = np.array(rows, dtype=np.float64).reshape(len(rows), 10).T
-        (self.k0_n_per_m[ids], self.k_f[ids], self.k_v_s[ids], self.b_n_s_per_m[ids], self.p00[ids], self.p01[ids],
-         self.p10[ids], self.p11[ids], self.g0[ids], self.g1[ids]) = cols
+        cols = np.array([(g.m_kg, g.k0_n_per_m, g.k_f, g.k_v_s, g.b_n_s_per_m) for g in gains],
+                        dtype=np.float64).reshape(len(gains), 5).T
+        self.set_gain_values(ids, *cols)
+
+    def set_gain_values(self, ids: np.ndarray, m_kg, k0_n_per_m, k_f, k_v_s, b_n_s_per_m) -> None:
+        """:meth:`set_gains` from the gains' values (arrays over ``ids``, ZOH): each sub-env's filter is the
+        :class:`baselines.impedance_filter.ImpedanceFilter` that ``LeeBuss.set_gains`` builds (k = 0)."""
+        shape = np.zeros(len(ids))
+        m, b = np.asarray(m_kg, np.float64) + shape, np.asarray(b_n_s_per_m, np.float64) + shape
+        coef = []
+        for m_i, b_i in zip(m, b):
+            f = ImpedanceFilter(m_i, b_i, 0.0, self.dt_s, "zoh")
+            coef.append((f.phi[0, 0], f.phi[0, 1], f.phi[1, 0], f.phi[1, 1], f.gamma[0], f.gamma[1]))
+        cols = np.array(coef, dtype=np.float64).reshape(len(ids), 6).T
+        self.k0_n_per_m[ids], self.k_f[ids], self.k_v_s[ids], self.b_n_s_per_m[ids] = k0_n_per_m, k_f, k_v_s, b
+        self.p00[ids], self.p01[ids], self.p10[ids], self.p11[ids], self.g0[ids], self.g1[ids] = cols
 
     def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float, gains: list[LeeBussGains] | None = None) -> None:
-        """:meth:`Controller.reset` of the sub-envs ``ids`` with ``gains`` (one per sub-env; default the preset):
-        the filter at rest at 0 until the first step puts it at the tool."""
+        """:meth:`Controller.reset` of the sub-envs ``ids`` with ``gains`` (one per sub-env; default the preset;
+        [] leaves them to a ``set_gain_values`` call): the filter at rest at 0 until the first step puts it at the
+        tool."""
         gains = [self.gains] * len(ids) if gains is None else list(gains)
-        if self._template is None or float(dt_s) != self.dt_s:
-            self._template = LeeBuss(gains[0] if gains else LeeBussGains())
-            self._template.reset(dt_s, x_dc_scale_m)
         self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
         self.fx[ids] = self.fv[ids] = self.x_dc[ids] = self.alpha[ids] = 0.0
         self.k_t[ids] = math.nan
