@@ -171,6 +171,75 @@ def measure_ppo(scenario: str = "random/train", n_envs=(1, 8, 64), rollout: int 
             "ppo_decisions_per_s": med, "ratio_to_first": {k: v / base for k, v in med.items()}, "runs": rates}
 
 
+def measure_training(config, algo: str = "ppo", n_envs=None, decisions: int = 4096, repeats: int = 3) -> dict:
+    """``fti train``'s decisions (env steps) per second on a config (``configs/agents/*.yml``), learner included,
+    interleaved ``repeats`` times, medians: n_envs = 1 on SB3's DummyVecEnv over the single env (the path of a
+    config with ``n_envs: 1``) against each of ``n_envs`` (default: the config's) on the native vector env
+    (:mod:`agents.sb3_vec_env`, as ``fti train``). The config's hyperparameters and VecNormalize throughout; what
+    depends on n_envs is scaled as the config states it at its own n_envs: PPO keeps the rollout
+    (n_steps x n_envs), SAC the updates per decision (gradient_steps / n_envs, train_freq in steps). Each timing
+    runs whole rollouts (PPO) or ``decisions`` rounded up to n_envs (SAC, after its learning_starts)."""
+    from pathlib import Path
+
+    import torch
+    from stable_baselines3 import PPO, SAC
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    import agents  # noqa: F401  (registers the agents' env ids)
+    from agents.sb3_vec_env import make_sb3_vec_env
+    from agents.train import ZOO_KEYS, load_config
+
+    torch.set_num_threads(1)  # as fti train
+    env_id, cfg, _ = load_config(Path(config), algo)
+    n_cfg = as_int("n_envs", cfg.get("n_envs", 1), low=1)
+    counts = [as_int("n_envs", n, low=1) for n in (n_envs if n_envs is not None else [n_cfg])]
+    counts = [1] + [n for n in dict.fromkeys(counts) if n != 1]
+    decisions, repeats = as_int("decisions", decisions, low=1), as_int("repeats", repeats, low=1)
+    env_kwargs = {"scenario": "random/train", **cfg.get("env_kwargs", {})}
+    algo_cls = {"ppo": PPO, "sac": SAC}[algo]
+    models, chunk, settings = {}, {}, {}
+    for n in counts:
+        hyper = {k: v for k, v in cfg.items() if k not in ZOO_KEYS}
+        if algo == "ppo":
+            rollout = hyper.get("n_steps", 2048) * n_cfg
+            hyper["n_steps"] = max(1, rollout // n)
+            chunk[n] = hyper["n_steps"] * n * max(1, -(-decisions // (hyper["n_steps"] * n)))
+        else:
+            steps = hyper.get("gradient_steps", 1)
+            if steps > 0:
+                hyper["gradient_steps"] = max(1, round(steps * n / n_cfg))
+            chunk[n] = n * -(-decisions // n)
+        settings[str(n)] = {k: hyper[k] for k in ("n_steps", "gradient_steps", "train_freq") if k in hyper}
+        venv = (make_vec_env(env_id, n_envs=1, seed=0, env_kwargs=env_kwargs, vec_env_cls=DummyVecEnv) if n == 1
+                else make_sb3_vec_env(env_id, n, seed=0, env_kwargs=env_kwargs))
+        norm = cfg.get("normalize", False)
+        if norm is not False:
+            venv = VecNormalize(venv, **norm)
+        model = algo_cls(cfg["policy"], venv, seed=0, verbose=0, device="cpu",
+                         policy_kwargs=cfg.get("policy_kwargs") or None, **hyper)
+        warm = chunk[n] if algo == "ppo" else hyper.get("learning_starts", 100) + chunk[n]
+        model.learn(warm)  # SAC: past learning_starts, so every timing includes its updates
+        models[n] = model
+    rates: dict[str, list] = {str(n): [] for n in counts}
+    cpu_rates: dict[str, list] = {str(n): [] for n in counts}
+    for _ in range(repeats):
+        for n, model in models.items():
+            before = model.num_timesteps
+            t0, c0 = time.perf_counter(), time.process_time()
+            model.learn(chunk[n], reset_num_timesteps=False)
+            done = model.num_timesteps - before
+            rates[str(n)].append(done / (time.perf_counter() - t0))
+            cpu_rates[str(n)].append(done / (time.process_time() - c0))
+    med = {k: statistics.median(v) for k, v in rates.items()}
+    cpu = {k: statistics.median(v) for k, v in cpu_rates.items()}
+    return {"config": str(config), "algo": algo, "env_id": env_id, "config_n_envs": n_cfg, "repeats": repeats,
+            "settings": settings, "decisions_per_s": med, "ratio_to_n_envs_1": {k: v / med["1"] for k, v in med.items()},
+            # per CPU second of this process (one thread: physics and torch): what a shared machine's load distorts least
+            "decisions_per_cpu_s": cpu, "cpu_ratio_to_n_envs_1": {k: v / cpu["1"] for k, v in cpu.items()},
+            "cpu_count": os.cpu_count(), "load_average_1min": os.getloadavg()[0], "runs": rates, "cpu_runs": cpu_rates}
+
+
 def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) -> dict:
     """How to step N arms: control steps/s (summed over arms) of the ways this MuJoCo offers, from the same
     pressing state, interleaved, medians: one MjData in a loop (the raw rate); N datas in a Python loop;
@@ -279,15 +348,21 @@ def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) 
             "mj_step_slowdown_with_python_thread": statistics.median(spin_ratio), "runs": rates}
 
 
-if __name__ == "__main__":  # python -m fti.bench [ppo [ENV_ID]|backends]: the measurements beside `fti bench`
+if __name__ == "__main__":  # python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...]|backends]
     import json
     import sys
 
     what = sys.argv[1] if len(sys.argv) > 1 else "ppo"
-    if what not in ("ppo", "backends"):
-        raise SystemExit(f"usage: python -m fti.bench [ppo [ENV_ID]|backends], got {what!r}")
+    if what not in ("ppo", "train", "backends"):
+        raise SystemExit(f"usage: python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...]|backends], got {what!r}")
     if what == "ppo":
         env_id = sys.argv[2] if len(sys.argv) > 2 else "FTI/ForceTracking-v0"
         print(json.dumps(measure_ppo(env_id=env_id)))
+    elif what == "train":
+        if len(sys.argv) < 3:
+            raise SystemExit("usage: python -m fti.bench train CONFIG [ALGO] [N ...] (N: n_envs to time besides 1)")
+        algo = sys.argv[3] if len(sys.argv) > 3 else "ppo"
+        counts = [int(x) for x in sys.argv[4:]] or None
+        print(json.dumps(measure_training(sys.argv[2], algo, n_envs=counts)))
     else:
         print(json.dumps(measure_backends()))

@@ -3,15 +3,17 @@
 # direct: the policy sets x_dc itself every control step on helper A's ForceTracking-v1 (normalised observation,
 # a termination penalty that ending early never pays); agents/direct.py runs it as a controller.
 # The budget used in docs/agents.md: 500000 control steps per seed, 5 seeds, PPO on the native vector env (8 envs).
+# n_envs: 64 sub-envs on the native vector env, n_steps scaled to keep the rollout (was 8 x 256); the docs/agents.md runs
+# predate it (issue 12.5: `python -m fti.bench train <this file>` times both)
 FTI/ForceTracking-v1:
   n_timesteps: 500000
   policy: MlpPolicy
-  n_envs: 8
+  n_envs: 64
   normalize: {norm_obs: true, norm_reward: true, gamma: 0.99}
   env_kwargs: {scenario: random/train, normalize_obs: true}
   # x_dc is a * 0.2 m: std 0.05 is 1 cm of offset, i.e. 100 N on a 1e4 N/m wall
   policy_kwargs: {net_arch: [64, 64], log_std_init: -3.0}
-  n_steps: 256
+  n_steps: 32
   batch_size: 512
   n_epochs: 5
   gamma: 0.99
