@@ -209,6 +209,25 @@ def test_residual_trains_on_the_vector_env_or_randomised_on_dummy_vec_env(tmp_pa
     monitors = sorted(p.name for p in (tmp_path / "run" / "monitor").iterdir())
     # randomised: one Monitor CSV per DummyVecEnv sub-env; else the native vector env's VecMonitor file
     assert monitors == (["0.monitor.csv", "1.monitor.csv"] if randomize else ["vec.monitor.csv"])
+    assert (s["n_envs"], s["vec_env"]) == (2, "dummy" if randomize else "native")
+
+
+def test_shipped_configs_train_on_the_native_vector_env():
+    """Every shipped config but the randomised one names an env id with a vector env and several sub-envs;
+    SAC's updates per decision stay one (gradient_steps = n_envs at train_freq 1)."""
+    import gymnasium as gym
+
+    from agents.train import load_config
+    from fti_env.config_files import config_path
+
+    for path in sorted(config_path("agents", "ppo.yml").parent.glob("*.yml")):
+        algo = "sac" if path.stem == "sac" else "ppo"
+        env_id, cfg, _ = load_config(path, algo)
+        if cfg.get("env_kwargs", {}).get("randomize"):
+            continue
+        assert gym.spec(env_id).vector_entry_point is not None and cfg["n_envs"] > 1, path.name
+        if algo == "sac":
+            assert cfg.get("train_freq", 1) == 1 and cfg["gradient_steps"] == cfg["n_envs"], path.name
 
 
 def test_fresh_policy_controller_shares_the_model_and_replays_the_loaded_one():
