@@ -119,31 +119,71 @@ class InnerLoopGains:
 
 class InnerLoop:
     """Differential IK + computed torque; see the module docstring. Gains in 1/s. The arithmetic is
-    :mod:`fti_env.inner_loop_kernel` (one compiled call per control step)."""
+    :mod:`fti_env.inner_loop_kernel`, one compiled call per control step, which finds its arrays
+    through a table of their addresses (``_table``): this object keeps every one of them alive
+    (the MjData it is bound to, the last command and output arrays) and rebuilds the table when
+    they change."""
 
     def __init__(self, model: mujoco.MjModel, gains: InnerLoopGains | None = None):
         self.m = model
         self.site = model.site("tool_tip").id
         self._idx, self._root, _ = kernel.model_constants(model, self.site)
+        self._par = np.zeros(kernel.N_PAR)
         self.set_gains(InnerLoopGains() if gains is None else gains)
-        self.q_posture = Q_SEED.copy()
+        self._q_posture = Q_SEED.copy()
         self._work = np.zeros(kernel.N_WORK)
         self._tau = np.zeros(model.nv)
-        self._d = None
+        self._new_table()
+
+    def _new_table(self) -> None:
+        """The kernel's table with this object's own arrays and the model constants; no data bound yet."""
+        t = self._table = np.zeros(kernel.T_IDX + len(self._idx), np.int64)
+        t[kernel.T_IDX:] = self._idx
+        t[kernel.T_NM] = self.m.nM
+        t[kernel.T_POSTURE], t[kernel.T_PAR], t[kernel.T_WORK] = (
+            self._q_posture.ctypes.data, self._par.ctypes.data, self._work.ctypes.data)
+        self._d = self._cmd = self._keep = None
+
+    @property
+    def q_posture(self) -> np.ndarray:
+        """The null-space posture (rad, nv joints); assigning copies the values in."""
+        return self._q_posture
+
+    @q_posture.setter
+    def q_posture(self, q) -> None:
+        self._q_posture[:] = q
 
     def _bind(self, d: mujoco.MjData) -> None:
-        """Keep views of the MjData arrays torques reads (their memory is fixed for the data's life)."""
+        """Point the table at d's arrays (their memory is fixed for the data's life; self._d keeps it)."""
+        t, k = self._table, kernel
+        for slot, arr in ((k.T_CDOF, d.cdof), (k.T_COM, d.subtree_com[self._root]), (k.T_XPOS, d.site_xpos[self.site]),
+                          (k.T_XMAT, d.site_xmat[self.site]), (k.T_QPOS, d.qpos), (k.T_QVEL, d.qvel), (k.T_M, d.M),
+                          (k.T_BIAS, d.qfrc_bias)):
+            t[slot] = arr.ctypes.data
         self._d = d
-        self._views = (d.cdof, d.subtree_com[self._root], d.site_xpos[self.site], d.site_xmat[self.site], d.qpos,
-                       d.qvel, d.M, d.qfrc_bias)
+
+    def _point(self, p_c, v_ff, out) -> None:
+        """Point the table at the command and output arrays (float64, contiguous, their sizes)."""
+        nv = self.m.nv
+        p, v = (np.ascontiguousarray(x, dtype=np.float64) for x in (p_c, v_ff))
+        if p.shape != (3,) or v.shape != (3,):
+            raise ValueError(f"p_c, v_ff: expected 3 entries each, got shapes {p.shape} and {v.shape}")
+        if not (isinstance(out, np.ndarray) and out.dtype == np.float64 and out.shape == (nv,)
+                and out.flags.c_contiguous and out.flags.writeable):
+            raise ValueError(f"out: expected a writeable contiguous float64 array of {nv}, got {out!r}")
+        t = self._table
+        t[kernel.T_PC], t[kernel.T_VFF], t[kernel.T_OUT] = p.ctypes.data, v.ctypes.data, out.ctypes.data
+        self._keep = (p, v, out)  # alive while pointed at
+        # the same arrays next call need no new pointing, unless they were converted (copies)
+        self._cmd = (p_c, v_ff, out) if p is p_c and v is v_ff else None
 
     def __getstate__(self):
-        """Pickle and copy.deepcopy without the views (a copied view is no longer a view): rebound after."""
-        return {k: v for k, v in self.__dict__.items() if k not in ("_d", "_views")}
+        """Pickle and copy.deepcopy without the bound data and the addresses: re-pointed after."""
+        return {k: v for k, v in self.__dict__.items() if k not in ("_d", "_cmd", "_keep", "_table")}
 
     def __setstate__(self, state):
         self.__dict__.update(state)
-        self._d = None
+        self._new_table()
 
     def set_gains(self, gains: InnerLoopGains) -> None:
         self.gains = gains
@@ -151,12 +191,12 @@ class InnerLoop:
         self.k_v = gains.k_v_per_s
         self.k_null = gains.k_null_per_s
         self.lam2 = gains.damping**2
-        self._par = kernel.make_par(self.k_x, self.k_v, self.k_null, self.lam2, Q_TOOL)
+        self._par[:] = kernel.make_par(self.k_x, self.k_v, self.k_null, self.lam2, Q_TOOL)
 
     def torques(self, d: mujoco.MjData, p_c: np.ndarray, v_ff: np.ndarray, out: np.ndarray | None = None
                 ) -> np.ndarray:
         """Joint torques (N m) that drive the tool to position p_c (m) with feed-forward velocity v_ff (m/s);
-        written into ``out`` (a float64 array of nv, e.g. a view of ``d.ctrl``) when given.
+        written into ``out`` (a contiguous float64 array of nv, e.g. a view of ``d.ctrl``) when given.
 
         Needs the position- and velocity-dependent quantities of ``d`` up to date
         (after ``mj_step1`` or ``mj_forward``). MuJoCo clamps the torques to the motors' ctrlrange.
@@ -165,7 +205,10 @@ class InnerLoop:
             self._bind(d)
         if out is None:
             out = self._tau
-        kernel.arm_torques(*self._views, p_c, v_ff, self.q_posture, self._par, self._idx, self._work, out)
+        cmd = self._cmd
+        if cmd is None or p_c is not cmd[0] or v_ff is not cmd[1] or out is not cmd[2]:
+            self._point(p_c, v_ff, out)
+        kernel.arm_table(self._table)
         return out
 
 

@@ -112,7 +112,6 @@ class BatchedInnerLoop:
         self._model = model
         site = model.site("tool_tip").id
         self._idx, self._root, self._site = kernel.model_constants(model, site)
-        self._work = np.zeros(kernel.N_WORK)
         self._all = np.zeros(0, np.int64)
         self.set_gains(InnerLoopGains() if gains is None else gains)
 
@@ -133,7 +132,7 @@ class BatchedInnerLoop:
         kernel.rows_torques(np.asarray(ids, dtype=np.int64), self._site, self._root, phys.cdof, phys.subtree_com,
                             phys.site_xpos, phys.site_xmat, phys.qpos, phys.qvel, phys.M, phys.qfrc_bias,
                             np.ascontiguousarray(p_c, dtype=float), np.ascontiguousarray(v_ff, dtype=float),
-                            np.ascontiguousarray(q_posture, dtype=float), self._par, self._idx, self._work, out)
+                            np.ascontiguousarray(q_posture, dtype=float), self._par, self._idx, out)
         return out
 
 

@@ -104,12 +104,30 @@ from fti_env.wall import PhysicalWall, WallState
 
 MAX_JOINT_SPEED_RAD_S = 50.0
 
-# observation indices, by name (the layout's one home is fti_env.observation)
-(_O_F, _O_F_D, _O_E_F, _O_DE_F, _O_X, _O_XDOT, _O_S, _O_SDOT, _O_X_D, _O_X_DC, _O_PHASE) = (
-    obs_layout.IDX[name] for name in ("f_n", "f_d_n", "e_f_n", "de_f_dt_n_per_s", "x_m", "xdot_m_per_s", "s_m",
-                                      "sdot_m_per_s", "x_d_m", "x_dc_m", "phase"))
+# the observation's fields in the order _observation writes them, in one slice assignment (the
+# layout's one home is fti_env.observation: a change of its order must show here)
+_OBS_WRITE_ORDER = ("f_n", "f_d_n", "e_f_n", "de_f_dt_n_per_s", "x_m", "xdot_m_per_s", "s_m", "sdot_m_per_s",
+                    "x_d_m", "x_dc_m", "phase")
+if _OBS_WRITE_ORDER != obs_layout.FIELDS:
+    raise ImportError(f"fti_env.observation.FIELDS is {obs_layout.FIELDS}; ForceTrackingEnv._observation writes "
+                      f"{_OBS_WRITE_ORDER}: update it")
 _OBJ_SITE = mujoco.mjtObj.mjOBJ_SITE
 _mj_objectVelocity = mujoco.mj_objectVelocity
+
+
+def _speed2_below_limit(qvel: np.ndarray) -> bool:
+    """``np.dot(qvel, qvel) < MAX_JOINT_SPEED_RAD_S**2``, the same decision, mostly without the BLAS call:
+    any rounded sum of the 7 squares (this one, BLAS's) is within 8 u s of the exact one (u = 2^-53;
+    2.2e-12 at the limit 2500), so where the plain sum is more than 1e-9 from the limit both decide
+    alike; nearer, or not finite, np.dot decides."""
+    a, b, c, d, e, f, g = qvel.tolist()
+    s = a * a + b * b + c * c + d * d + e * e + f * f + g * g
+    if abs(s - _SPEED2_LIMIT) > 1e-9:
+        return s < _SPEED2_LIMIT
+    return bool(np.dot(qvel, qvel) < _SPEED2_LIMIT)
+
+
+_SPEED2_LIMIT = MAX_JOINT_SPEED_RAD_S**2
 
 
 @functools.lru_cache(maxsize=16)
@@ -300,7 +318,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
             raise ValueError(f"action: expected real numbers (float or int), got {action!r} of dtype {a.dtype}")
         if a.shape != (1,):
             raise ValueError(f"action: expected shape (1,), got {a.shape}")
-        a_raw = float(a[0])
+        a_raw = float(a.item())
         if not math.isfinite(a_raw):
             raise ValueError(f"action: must be finite, got {a_raw}")
         return a_raw
@@ -344,10 +362,8 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         k = self._k = self._k + 1
         t = self._t = k * period
         f_d = self._f_d(t)
-        qvel = self._qvel
-        speed2 = float(np.dot(qvel, qvel))
         # MuJoCo resets the state itself (time back to 0) when it meets NaN/inf: check both
-        if not speed2 < MAX_JOINT_SPEED_RAD_S**2 or self.data.time < t - self._t_tol:
+        if not _speed2_below_limit(self._qvel) or self.data.time < t - self._t_tol:
             smp = self._sample
             smp.f_true_n, smp.f_measured_n, smp.f_d_n, smp.diverged = 0.0, 0.0, f_d, True
             return smp
@@ -363,18 +379,9 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         if not smp.diverged:
             vel6, ws, o = self._vel6, self._ws, self._obs  # ws: the tool's x and s at this sample
             _mj_objectVelocity(self.model, self.data, _OBJ_SITE, self._site, vel6, 0)
-            o[_O_F] = smp.f_measured_n
-            o[_O_F_D] = smp.f_d_n
-            o[_O_E_F] = self._e_f
-            o[_O_DE_F] = self._de_f
             _, _, _, xdot, _, sdot = vel6.tolist()
-            o[_O_X] = ws.x_m
-            o[_O_XDOT] = xdot
-            o[_O_S] = ws.s_m
-            o[_O_SDOT] = sdot
-            o[_O_X_D] = self._x_d_m
-            o[_O_X_DC] = self._x_dc
-            o[_O_PHASE] = min(1.0, self._t / self._duration_s)
+            o[:] = (smp.f_measured_n, smp.f_d_n, self._e_f, self._de_f, ws.x_m, xdot, ws.s_m, sdot,  # _OBS_WRITE_ORDER
+                    self._x_d_m, self._x_dc, min(1.0, self._t / self._duration_s))
         return self._obs.copy()
 
     def _termination(self, smp: Sample) -> str | None:

@@ -40,7 +40,7 @@ import math
 import mujoco
 import numpy as np
 from llvmlite import ir
-from numba import njit, types
+from numba import carray, njit, types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
@@ -54,6 +54,11 @@ N_PAR = 8
 # work: the kernel's scratch, one float64 array
 W_JAC, W_A, W_Y, W_ERR, W_QDP, W_QDD = 0, 42, 78, 84, 90, 97
 N_WORK = 104
+# table (the single arm's one argument, see arm_table): the addresses of its float64 arrays, the
+# length of d.M, then the model constants of model_constants
+(T_CDOF, T_COM, T_XPOS, T_XMAT, T_QPOS, T_QVEL, T_M, T_BIAS, T_PC, T_VFF, T_POSTURE, T_PAR, T_WORK,
+ T_OUT, T_NM) = range(15)
+T_IDX = 15
 
 
 @intrinsic
@@ -65,6 +70,17 @@ def _fma(typingctx, a, b, c):
         d = ir.DoubleType()
         fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(d, [d, d, d]), "llvm.fma.f64")
         return builder.call(fn, args)
+
+    return sig, codegen
+
+
+@intrinsic
+def _f64_at(typingctx, addr):
+    """The float64 pointer at the address ``addr`` (an int64 from ``ndarray.ctypes.data``)."""
+    sig = types.CPointer(types.float64)(types.int64)
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], ir.PointerType(ir.DoubleType()))
 
     return sig, codegen
 
@@ -345,18 +361,28 @@ def _arm(cdof, com, xpos, xmat, qpos, qvel, mass, qfrc_bias, p_c, v_ff, q_postur
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
-def arm_torques(cdof, com, xpos, xmat, qpos, qvel, mass, qfrc_bias, p_c, v_ff, q_posture, par, idx, work, out):
-    """One arm: ``cdof`` (nv, 6), ``com`` the tree root's ``subtree_com`` (3,), ``xpos`` (3,) and
-    ``xmat`` (9,) the site's, ``qpos``, ``qvel``, ``mass`` (= d.M), ``qfrc_bias``; the command
-    ``p_c``, ``v_ff`` (3,) and ``q_posture`` (nv,); the torques into ``out`` (nv,)."""
-    _arm(cdof, com, xpos, xmat, qpos, qvel, mass, qfrc_bias, p_c, v_ff, q_posture, par, idx, work, out)
+def arm_table(t):
+    """One arm, every array given by its address in the int64 array ``t`` (layout ``T_*``): one
+    argument, because the dispatcher's cost grows with each array argument (15 of them cost more
+    than the kernel's arithmetic). The caller keeps the arrays alive and of the right size:
+    :class:`fti_env.arm.InnerLoop` (``d.cdof`` (nv, 6), the tree root's ``subtree_com`` (3,), the
+    site's ``xpos`` (3,) and ``xmat`` (9,), ``qpos``, ``qvel``, ``d.M``, ``qfrc_bias``, the command
+    ``p_c``, ``v_ff`` (3,), ``q_posture`` (nv,), ``par``, ``work`` and the torques ``out`` (nv,))."""
+    nv = NV
+    _arm(carray(_f64_at(t[T_CDOF]), (nv, 6)), carray(_f64_at(t[T_COM]), (3,)), carray(_f64_at(t[T_XPOS]), (3,)),
+         carray(_f64_at(t[T_XMAT]), (9,)), carray(_f64_at(t[T_QPOS]), (nv,)), carray(_f64_at(t[T_QVEL]), (nv,)),
+         carray(_f64_at(t[T_M]), (t[T_NM],)), carray(_f64_at(t[T_BIAS]), (nv,)), carray(_f64_at(t[T_PC]), (3,)),
+         carray(_f64_at(t[T_VFF]), (3,)), carray(_f64_at(t[T_POSTURE]), (nv,)), carray(_f64_at(t[T_PAR]), (N_PAR,)),
+         t[T_IDX:], carray(_f64_at(t[T_WORK]), (N_WORK,)), carray(_f64_at(t[T_OUT]), (nv,)))
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
 def rows_torques(rows, site, root, cdof, subtree_com, site_xpos, site_xmat, qpos, qvel, mass, qfrc_bias,
-                 p_c, v_ff, q_posture, par, idx, work, out):
-    """:func:`arm_torques` for the arms ``rows`` of a batch (arrays with the batch axis first, as
-    ``mujoco.batch`` binds them); the command and ``out`` have one row per entry of ``rows``."""
+                 p_c, v_ff, q_posture, par, idx, out):
+    """:func:`arm_table`'s arithmetic for the arms ``rows`` of a batch (arrays with the batch axis
+    first, as ``mujoco.batch`` binds them); the command and ``out`` have one row per entry of
+    ``rows``. Its scratch is its own, so calls on other rows may run in other threads."""
+    work = np.empty(N_WORK)
     for k in range(rows.shape[0]):
         r = rows[k]
         _arm(cdof[r], subtree_com[r, root], site_xpos[r, site], site_xmat[r, site], qpos[r], qvel[r],

@@ -223,3 +223,31 @@ def test_inner_loop_survives_pickle_and_deepcopy():
         assert np.array_equal(twin.torques(d, p_c, v_ff), ref)
         d2 = copy.deepcopy(d)
         assert np.array_equal(twin.torques(d2, p_c, v_ff), ref)  # rebinds to another data
+
+
+def test_inner_loop_reads_the_command_each_call_whatever_its_type():
+    """The kernel finds p_c, v_ff and out by address: an array changed in place between calls, a
+    list, or another dtype (converted, a copy) must all give the torques of their current values."""
+    m = load_model()
+    d = mujoco.MjData(m)
+    p_c, v_ff, q_posture = _random_state(m, d, np.random.default_rng(9))
+    ref = _kernel(InnerLoop(m), d, p_c, v_ff, q_posture)
+    moved = _kernel(InnerLoop(m), d, p_c + 0.01, v_ff, q_posture)
+    assert not np.array_equal(ref, moved)
+    inner = InnerLoop(m)
+    inner.q_posture = q_posture
+    arr = p_c.copy()
+    assert np.array_equal(inner.torques(d, arr, v_ff), ref)
+    arr += 0.01
+    assert np.array_equal(inner.torques(d, arr, v_ff), moved)  # the same array, changed in place
+    lst = p_c.tolist()
+    assert np.array_equal(inner.torques(d, lst, v_ff), ref)
+    lst[:] = (p_c + 0.01).tolist()
+    assert np.array_equal(inner.torques(d, lst, v_ff), moved)  # the same list, changed in place
+    ints = np.zeros(3, np.int64)
+    assert np.array_equal(inner.torques(d, p_c, ints), _kernel(InnerLoop(m), d, p_c, np.zeros(3), q_posture))
+    out = np.zeros(7)
+    assert inner.torques(d, p_c, v_ff, out=out) is out and np.array_equal(out, ref)
+    for bad in (np.zeros(7, np.float32), np.zeros(6), np.zeros(14)[::2]):
+        with pytest.raises(ValueError, match="out"):
+            inner.torques(d, p_c, v_ff, out=bad)
