@@ -208,12 +208,12 @@ class DecisionVectorEnv(VectorEnv):
 
 
 def gain_tuning_v1(num_envs: int, scenario: Any = "random/train", control_steps_per_decision: int = 10,
-                   randomize: dict | None = None, render_mode: str | None = None) -> DecisionVectorEnv:
-    """``FTI/GainTuning-v1``'s vector_entry_point."""
+                   randomize: dict | None = None, render_mode: str | None = None, nthread: int = 1) -> DecisionVectorEnv:
+    """``FTI/GainTuning-v1``'s vector_entry_point (``nthread``: the plant's physics threads)."""
     from agents.batched_schedules import BatchedGainSchedulerV1
 
     return DecisionVectorEnv(num_envs, lambda n: BatchedGainSchedulerV1(n, control_steps_per_decision), scenario,
-                             randomize, render_mode)
+                             randomize, render_mode, nthread)
 
 
 class GainTuningV0VectorEnv(DecisionVectorEnv):
@@ -232,22 +232,22 @@ class GainTuningV0VectorEnv(DecisionVectorEnv):
 
 
 def gain_tuning_v0(num_envs: int, scenario: Any = "random/train", control_steps_per_decision: int = 10,
-                   render_mode: str | None = None) -> GainTuningV0VectorEnv:
-    """``FTI/GainTuning-v0``'s vector_entry_point."""
+                   render_mode: str | None = None, nthread: int = 1) -> GainTuningV0VectorEnv:
+    """``FTI/GainTuning-v0``'s vector_entry_point (``nthread``: the plant's physics threads)."""
     from agents.batched_schedules import BatchedGainScheduler
 
     return GainTuningV0VectorEnv(num_envs, lambda n: BatchedGainScheduler(n, control_steps_per_decision), scenario,
-                                 None, render_mode)
+                                 None, render_mode, nthread)
 
 
 def residual_v0(num_envs: int, scenario: Any = "random/train", base: str | None = None,
                 max_correction_m: float = 0.0005, control_steps_per_decision: int = 5,
-                randomize: dict | None = None, render_mode: str | None = None) -> DecisionVectorEnv:
-    """``FTI/Residual-v0``'s vector_entry_point."""
+                randomize: dict | None = None, render_mode: str | None = None, nthread: int = 1) -> DecisionVectorEnv:
+    """``FTI/Residual-v0``'s vector_entry_point (``nthread``: the plant's physics threads)."""
     from agents.batched_schedules import residual
     from agents.residual_v0 import DEFAULT_BASE, ResidualSchedule
 
     b = DEFAULT_BASE if base is None else base
     return DecisionVectorEnv(num_envs, lambda n: residual(
         n, lambda: ResidualSchedule(b, max_correction_m, control_steps_per_decision)), scenario, randomize,
-        render_mode)
+        render_mode, nthread)

@@ -104,15 +104,19 @@ class Sb3VecEnv(VecEnv):
         return out
 
 
-def make_sb3_vec_env(env_id: str, n_envs: int, seed: int | None = None, env_kwargs: dict | None = None) -> Sb3VecEnv:
+def make_sb3_vec_env(env_id: str, n_envs: int, seed: int | None = None, env_kwargs: dict | None = None,
+                     nthread: int = 1) -> Sb3VecEnv:
     """An SB3 ``VecEnv`` of ``n_envs`` sub-envs of ``env_id`` on its native vector env (its ``vector_entry_point``);
-    ``seed`` seeds sub-env i with ``seed + i`` at the first reset, as SB3's ``make_vec_env``."""
+    ``seed`` seeds sub-env i with ``seed + i`` at the first reset, as SB3's ``make_vec_env``; ``nthread``: the
+    threads the batched plant's physics steps on (results do not depend on it)."""
     n_envs = as_int("n_envs", n_envs, low=1)
     spec = gym.spec(env_id)
     if spec.vector_entry_point is None:
         raise ConfigError(f"env_id: {env_id!r} has no native vector env (vector_entry_point); "
                           "use SB3's make_vec_env with DummyVecEnv")
-    venv = gym.make_vec(env_id, num_envs=n_envs, vectorization_mode="vector_entry_point", **(env_kwargs or {}))
+    nthread = as_int("nthread", nthread, low=1)
+    kwargs = {**(env_kwargs or {}), **({"nthread": nthread} if nthread > 1 else {})}
+    venv = gym.make_vec(env_id, num_envs=n_envs, vectorization_mode="vector_entry_point", **kwargs)
     out = Sb3VecEnv(venv)
     if seed is not None:
         out.seed(int(seed))

@@ -7,8 +7,8 @@ Config: RL-Zoo-format YAML, so ``python -m rl_zoo3.train --env <id> --gym-packag
 ``env_kwargs``, ``policy_kwargs`` (a mapping: unlike RL Zoo we never ``eval`` strings)
 and the algorithm's own hyperparameters, each checked against its constructor: a typo
 is an error. fti's own settings sit under a second top-level key ``fti`` that RL Zoo
-never reads: ``eval_freq`` (env steps between evaluations), ``n_eval_episodes`` and
-``checkpoint_freq``.
+never reads: ``eval_freq`` (env steps between evaluations), ``n_eval_episodes``,
+``checkpoint_freq`` and ``nthread`` (the physics threads of the native vector env; default 1).
 
 A run writes ``runs/<algo>/<id>/`` (id ``seed<seed>`` unless ``--run-dir``):
 ``config.yml`` (the run record: algo, seed, env id, the env's settings and fti's),
@@ -46,8 +46,8 @@ from fti_env.validation import ConfigError, as_int, check_keys
 ENV_IDS = ("FTI/GainTuning-v0", "FTI/GainTuning-v1", "FTI/Residual-v0", "FTI/ForceTracking-v1")
 ZOO_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_kwargs", "policy_kwargs")
 FTI_KEY = "fti"
-FTI_KEYS = ("eval_freq", "n_eval_episodes", "checkpoint_freq")
-FTI_DEFAULTS = {"eval_freq": 10000, "n_eval_episodes": 12, "checkpoint_freq": 20000}
+FTI_KEYS = ("eval_freq", "n_eval_episodes", "checkpoint_freq", "nthread")
+FTI_DEFAULTS = {"eval_freq": 10000, "n_eval_episodes": 12, "checkpoint_freq": 20000, "nthread": 1}
 ALGOS = ("ppo", "sac")
 
 Evaluator = Callable[[object], dict]
@@ -187,7 +187,7 @@ def train(algo: str, config_path: Path, evaluator: Evaluator | None = None, seed
         from agents.sb3_vec_env import make_sb3_vec_env
 
         (run / "monitor").mkdir(exist_ok=True)
-        venv = VecMonitor(make_sb3_vec_env(env_id, n_envs, seed=seed, env_kwargs=env_kwargs),
+        venv = VecMonitor(make_sb3_vec_env(env_id, n_envs, seed=seed, env_kwargs=env_kwargs, nthread=own["nthread"]),
                           filename=str(run / "monitor" / "vec"))
         vec_env = "native"
     else:

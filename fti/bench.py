@@ -175,8 +175,8 @@ def measure_training(config, algo: str = "ppo", n_envs=None, decisions: int = 40
     """``fti train``'s decisions (env steps) per second on a config (``configs/agents/*.yml``), learner included,
     interleaved ``repeats`` times, medians: n_envs = 1 on SB3's DummyVecEnv over the single env (the path of a
     config with ``n_envs: 1``) against each of ``n_envs`` (default: the config's) on the native vector env
-    (:mod:`agents.sb3_vec_env`, as ``fti train``). The config's hyperparameters and VecNormalize throughout; what
-    depends on n_envs is scaled as the config states it at its own n_envs: PPO keeps the rollout
+    (:mod:`agents.sb3_vec_env`, as ``fti train``, on the config's ``fti.nthread`` physics threads). The config's
+    hyperparameters and VecNormalize throughout; what depends on n_envs is scaled as the config states it at its own n_envs: PPO keeps the rollout
     (n_steps x n_envs), SAC the updates per decision (gradient_steps / n_envs, train_freq in steps). Each timing
     runs whole rollouts (PPO) or ``decisions`` rounded up to n_envs (SAC, after its learning_starts)."""
     from pathlib import Path
@@ -191,7 +191,7 @@ def measure_training(config, algo: str = "ppo", n_envs=None, decisions: int = 40
     from agents.train import ZOO_KEYS, load_config
 
     torch.set_num_threads(1)  # as fti train
-    env_id, cfg, _ = load_config(Path(config), algo)
+    env_id, cfg, own = load_config(Path(config), algo)
     n_cfg = as_int("n_envs", cfg.get("n_envs", 1), low=1)
     counts = [as_int("n_envs", n, low=1) for n in (n_envs if n_envs is not None else [n_cfg])]
     counts = [1] + [n for n in dict.fromkeys(counts) if n != 1]
@@ -212,7 +212,7 @@ def measure_training(config, algo: str = "ppo", n_envs=None, decisions: int = 40
             chunk[n] = n * -(-decisions // n)
         settings[str(n)] = {k: hyper[k] for k in ("n_steps", "gradient_steps", "train_freq") if k in hyper}
         venv = (make_vec_env(env_id, n_envs=1, seed=0, env_kwargs=env_kwargs, vec_env_cls=DummyVecEnv) if n == 1
-                else make_sb3_vec_env(env_id, n, seed=0, env_kwargs=env_kwargs))
+                else make_sb3_vec_env(env_id, n, seed=0, env_kwargs=env_kwargs, nthread=own["nthread"]))
         norm = cfg.get("normalize", False)
         if norm is not False:
             venv = VecNormalize(venv, **norm)
@@ -234,6 +234,7 @@ def measure_training(config, algo: str = "ppo", n_envs=None, decisions: int = 40
     med = {k: statistics.median(v) for k, v in rates.items()}
     cpu = {k: statistics.median(v) for k, v in cpu_rates.items()}
     return {"config": str(config), "algo": algo, "env_id": env_id, "config_n_envs": n_cfg, "repeats": repeats,
+            "nthread": own["nthread"],
             "settings": settings, "decisions_per_s": med, "ratio_to_n_envs_1": {k: v / med["1"] for k, v in med.items()},
             # per CPU second of this process (one thread: physics and torch): what a shared machine's load distorts least
             "decisions_per_cpu_s": cpu, "cpu_ratio_to_n_envs_1": {k: v / cpu["1"] for k, v in cpu.items()},

@@ -100,6 +100,21 @@ def test_batched_laws_equal_the_scalar_laws(spec):
     assert batched_law(make_controller("admittance_pi:tuned"), n) is None
 
 
+def test_physics_threads_change_nothing():
+    """nthread (fti train's fti.nthread) steps the plant on more threads; each sub-env's numbers stay the same."""
+    out = []
+    for nthread in (1, 2):
+        venv = gym.make_vec("FTI/GainTuning-v1", num_envs=3, vectorization_mode="vector_entry_point",
+                            scenario=SHORT_FAMILY, nthread=nthread)
+        rows = [venv.reset(seed=4)[0]]
+        rng = np.random.default_rng(1)
+        for _ in range(20):
+            f, r, te, tr, _ = venv.step(rng.uniform(-1, 1, size=(3, 3)).astype(np.float32))
+            rows += [f, r, te, tr]
+        out.append(rows)
+    assert all(np.array_equal(a, b) for a, b in zip(*out))
+
+
 def test_refused_before_any_work():
     with pytest.raises(ConfigError, match="randomize"):
         gym.make_vec("FTI/GainTuning-v1", num_envs=2, vectorization_mode="vector_entry_point",
