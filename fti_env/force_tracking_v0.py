@@ -104,14 +104,14 @@ from fti_env.wall import PhysicalWall, WallState
 
 MAX_JOINT_SPEED_RAD_S = 50.0
 
-# the observation's fields in the order _observation writes them, in one slice assignment (the
-# layout's one home is fti_env.observation: a change of its order must show here)
+# the observation's fields in the order _observation writes them, as one tuple (the layout's one
+# home is fti_env.observation: a change of its order must show here)
 _OBS_WRITE_ORDER = ("f_n", "f_d_n", "e_f_n", "de_f_dt_n_per_s", "x_m", "xdot_m_per_s", "s_m", "sdot_m_per_s",
                     "x_d_m", "x_dc_m", "phase")
 if _OBS_WRITE_ORDER != obs_layout.FIELDS:
     raise ImportError(f"fti_env.observation.FIELDS is {obs_layout.FIELDS}; ForceTrackingEnv._observation writes "
                       f"{_OBS_WRITE_ORDER}: update it")
-_OBJ_SITE = mujoco.mjtObj.mjOBJ_SITE
+_OBJ_SITE = int(mujoco.mjtObj.mjOBJ_SITE)  # an int: the binding converts an enum on every call (~0.4 us)
 _mj_objectVelocity = mujoco.mj_objectVelocity
 
 
@@ -182,7 +182,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._vel6 = np.zeros(6)
         self._p_c = np.zeros(3)
         self._v_ff = np.zeros(3)
-        self._obs = np.zeros(obs_layout.SIZE, dtype=np.float32)
+        self._obs_values = (0.0,) * obs_layout.SIZE  # the last finite observation's fields
         self._sample = Sample()  # the last sample, refilled in place each step
         self._ws = WallState(0.0, 0.0, 0.0, 0.0, 0.0)  # the wall state at the last sample, refilled in place
         self._bind_views()
@@ -276,6 +276,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._period_s, self._n_steps, self._substeps = sc.control_period_s, sc.n_control_steps, sc.substeps
         self._z_start_m, self._x_d_m, self._f_d = sc.motion.z_start_m, sc.x_d_m, sc.force
         self._duration_s = sc.duration_s
+        self._safety_force_n, self._contact_loss_limit_s = sc.safety_force_n, sc.contact_loss_limit_s
         # the wall's per-substep refresh (_physics) changes nothing on a flat wall of constant k_e
         self._wall_static = sc.wall.profile.kind == "flat" and not sc.wall.stiffness.switch_times_s
         mujoco.mj_forward(m, d)
@@ -332,7 +333,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         p_c[0] = self._x_d_m - x_dc
         p_c[2] = self._z_start_m + self._motion_s[k]  # sc.motion(t_k), tabulated
         self._v_ff[2] = self._motion_v[k]
-        self.inner.torques(self.data, p_c, self._v_ff, out=self._ctrl)
+        self.inner.torques(self.data, p_c, self._v_ff, self._ctrl)
         return a
 
     def _physics(self) -> None:
@@ -377,26 +378,26 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         """The observation (:mod:`fti_env.observation`); after a divergence, the last finite one."""
         smp = self._sample
         if not smp.diverged:
-            vel6, ws, o = self._vel6, self._ws, self._obs  # ws: the tool's x and s at this sample
+            vel6, ws = self._vel6, self._ws  # ws: the tool's x and s at this sample
             _mj_objectVelocity(self.model, self.data, _OBJ_SITE, self._site, vel6, 0)
             _, _, _, xdot, _, sdot = vel6.tolist()
-            o[:] = (smp.f_measured_n, smp.f_d_n, self._e_f, self._de_f, ws.x_m, xdot, ws.s_m, sdot,  # _OBS_WRITE_ORDER
-                    self._x_d_m, self._x_dc, min(1.0, self._t / self._duration_s))
-        return self._obs.copy()
+            self._obs_values = (smp.f_measured_n, smp.f_d_n, self._e_f, self._de_f, ws.x_m, xdot,  # _OBS_WRITE_ORDER
+                                ws.s_m, sdot, self._x_d_m, self._x_dc, min(1.0, self._t / self._duration_s))
+        return np.array(self._obs_values, np.float32)  # a new array each step, from the last finite values
 
     def _termination(self, smp: Sample) -> str | None:
         """The termination reason, or None; tracks contact for ``contact_lost``."""
         if smp.diverged:
             return "diverged"
-        sc = self.scenario
-        if smp.f_true_n > sc.safety_force_n:
+        f = smp.f_true_n
+        if f > self._safety_force_n:
             return "safety_limit"
-        if smp.f_true_n > 0.0:
+        if f > 0.0:
             self._had_contact = True
             self._no_contact_s = 0.0
         elif self._had_contact:
-            self._no_contact_s += sc.control_period_s
-            if self._no_contact_s > sc.contact_loss_limit_s:
+            self._no_contact_s += self._period_s
+            if self._no_contact_s > self._contact_loss_limit_s:
                 return "contact_lost"
         if self.data.nl > 0:  # a joint within its margin of a limit (the MJCF's joint margin, 1e-3 rad)
             return "joint_limit"
