@@ -42,7 +42,7 @@ import platform
 import subprocess
 import tempfile
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from importlib import metadata
 from pathlib import Path
 
@@ -133,7 +133,7 @@ def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool
     bar = tqdm(total=len(jobs), desc=desc, disable=not progress, unit="ep")
     records = []
     if backend == "batched":
-        records = _run_batched(jobs, batch_size, bar, workers)
+        records = _run_batched_on(jobs, batch_size, bar, workers)
     elif workers > 1 and len(jobs) > 1:
         # spawn, not fork: a forked child of a process that has loaded torch (learned policies) can deadlock
         with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
@@ -167,14 +167,68 @@ class _Controllers:
         return copy.deepcopy(template)
 
 
-def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar, threads: int = 1) -> list[dict]:
-    from fti.batched_rollout import run_episodes
+#: how the batched backend uses several CPUs: "processes" (the jobs dealt to one batch per process, its
+#: physics on one thread: the Python side runs in parallel too) or "threads" (one batch, physics threads)
+BATCHED_CPUS = "threads"
 
-    built: dict[int, Scenario] = {}  # a scenario config shared by several jobs (one per controller) built once
+
+def _run_batched_on(jobs: list[tuple[str, dict, int]], batch_size: int, bar, workers: int) -> list[dict]:
+    """The batched backend on ``workers`` CPUs (:data:`BATCHED_CPUS`), records in job order."""
+    if workers == 1 or len(jobs) < 2 or BATCHED_CPUS == "threads":
+        return _run_batched(jobs, batch_size, bar, workers)
+    import sys
+
+    # deal the jobs, in the order a batch sorts them (rates, length), to the processes: balanced parts
+    scenarios = _scenarios(jobs)
+    order = sorted(range(len(jobs)), key=lambda i: (scenarios[i].control_hz, scenarios[i].physics_hz,
+                                                    scenarios[i].n_control_steps))
+    parts = [order[p::workers] for p in range(workers)]
+    # fork where no learned policy has loaded torch in this process (a forked torch can deadlock); else spawn
+    method = "spawn" if "torch" in sys.modules else "fork"
+    if method == "fork":  # what every process needs, once, before the fork: the env modules, its compiled kernel
+        _warm_batched_plant()
+    records: list = [None] * len(jobs)
+    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(method)) as pool:
+        futures = {pool.submit(_batched_part, [jobs[i] for i in part], batch_size): part for part in parts}
+        for fut in as_completed(futures):
+            for i, rec in zip(futures[fut], fut.result()):
+                records[i] = rec
+            bar.update(len(futures[fut]))
+    return records
+
+
+def _warm_batched_plant() -> None:
+    """Import the batched plant and load its compiled code (numba's cache) by one step of one arm."""
+    import numpy as np  # noqa: F811
+
+    from fti.batched_rollout import ForceTrackingVectorEnv
+
+    venv = ForceTrackingVectorEnv(1)
+    venv.reset(seed=0)
+    venv.step(np.zeros((1, 1), np.float32))
+    venv.close()
+
+
+def _scenarios(jobs: list[tuple[str, dict, int]]) -> list[Scenario]:
+    """Each job's scenario; a config shared by several jobs (one per controller) built once."""
+    built: dict[int, Scenario] = {}
     for _, cfg, _ in jobs:
         if id(cfg) not in built:
             built[id(cfg)] = Scenario.from_config(cfg, source=cfg.get("name", "scenario"))
-    scenarios = [built[id(cfg)] for _, cfg, _ in jobs]
+    return [built[id(cfg)] for _, cfg, _ in jobs]
+
+
+def _batched_part(jobs: list[tuple[str, dict, int]], batch_size: int) -> list[dict]:
+    """One process's share of the batched backend: its jobs' records, physics on one thread."""
+    from tqdm import tqdm
+
+    return _run_batched(jobs, batch_size, tqdm(disable=True), 1)
+
+
+def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar, threads: int = 1) -> list[dict]:
+    from fti.batched_rollout import run_episodes
+
+    scenarios = _scenarios(jobs)
     groups: dict[tuple[int, int], list[int]] = {}
     for i, sc in enumerate(scenarios):  # one batch steps at one rate; similar lengths idle least
         groups.setdefault((sc.control_hz, sc.physics_hz), []).append(i)

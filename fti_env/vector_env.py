@@ -125,6 +125,7 @@ class ForceTrackingVectorEnv(VectorEnv):
         self._profile_classes: list[type] = []
         self._profile_code = np.full(n, -1, np.int64)  # index into _profile_classes, -1: flat, -2: scalar
         self._profile_params = np.zeros((n, 4))
+        self._groups_cache: dict[bytes, tuple] = {}
         self._surface_fn: list = [None] * n
         self._slope_fn: list = [None] * n
         self.x_dc, self.last_action, self.e_f, self.de_f = f(), f(), f(), f()
@@ -175,6 +176,17 @@ class ForceTrackingVectorEnv(VectorEnv):
             self._motion_cache[key] = (np.array([s for s, _ in sv]), np.array([v for _, v in sv]))
         return self._motion_cache[key]
 
+    def _cached(self, key: tuple, compute):
+        """``compute()`` once per key (a scenario's own objects and the grid), for the episodes that share it
+        (one scenario played by several controllers or seeds); computed each time if the key is unhashable."""
+        try:
+            hit = self._motion_cache.get(key)
+        except TypeError:
+            return compute()
+        if hit is None:
+            hit = self._motion_cache[key] = np.array(compute())
+        return hit
+
     def _begin_episode(self, i: int, sc: Scenario) -> np.ndarray:
         """Per-episode setup of sub-env i (its scenario's tables and constants); its start pose."""
         self.scenarios[i] = sc
@@ -192,13 +204,14 @@ class ForceTrackingVectorEnv(VectorEnv):
             self._k_e_holds = holds
         T, h = self.period_s, 1.0 / self.physics_hz
         tab = self._tables
-        tab[0, i, : n + 1] = [sc.force(k * T) for k in range(n + 1)]
+        tab[0, i, : n + 1] = self._cached(("force", sc.force, T, n), lambda: [sc.force(k * T) for k in range(n + 1)])
         tab[1, i, : n + 1], tab[2, i, : n + 1] = self._motion_table(sc)
         stiffness = sc.wall.stiffness
         if len(stiffness.switch_times_s) == 0:
             self._k_e[i, : (n + 1) * S] = stiffness(0.0)
         else:  # t0 + j h as the single env's substeps form it
-            self._k_e[i, : (n + 1) * S] = [stiffness(k * T + j * h) for k in range(n + 1) for j in range(S)]
+            self._k_e[i, : (n + 1) * S] = self._cached(("k_e", stiffness, T, h, S, n), lambda: [
+                stiffness(k * T + j * h) for k in range(n + 1) for j in range(S)])
         per_period = self._k_e[i, : (n + 1) * S].reshape(n + 1, S)
         self._k_e_holds[i, : n + 1] = (per_period == per_period[:, :1]).all(axis=1)
         self.n_steps[i] = n
@@ -206,6 +219,7 @@ class ForceTrackingVectorEnv(VectorEnv):
         self.duration[i], self.safety_n[i], self.loss_limit_s[i] = sc.duration_s, sc.safety_force_n, \
             sc.contact_loss_limit_s
         profile = sc.wall.profile
+        self._groups_cache.clear()
         self.flat[i] = profile.kind == "flat"
         self._surface_fn[i], self._slope_fn[i] = sc.wall.surface_m, profile.slope
         if self.flat[i]:
@@ -231,24 +245,44 @@ class ForceTrackingVectorEnv(VectorEnv):
         """x_e(s) and x_e'(s) under each tool: flat walls as x_e + 0.0, shaped ones by their kind's array form
         (:meth:`fti_env.wall_profile.WallProfile.offset_array`, one call per kind present, the scalar
         methods' bits), a kind without one by its own objects, one call each."""
-        x_e = self.x_e0[ids] + 0.0
+        x_e0, groups, scalar = self._surface_groups(ids)
+        x_e = x_e0 + 0.0
         slope = np.zeros(len(ids))
-        codes = self._profile_code[ids]
-        shaped = codes != -1
-        if shaped.any():
-            for c, cls in enumerate(self._profile_classes):
-                sel = codes == c
-                if sel.any():
-                    j, at = ids[sel], s[sel]
-                    p = self._profile_params[j]
-                    x_e[sel] = self.x_e0[j] + cls.offset_array(p, at)
-                    slope[sel] = cls.slope_array(p, at)
-            scalar = np.flatnonzero(codes == -2)
-            if len(scalar):
-                envs, at = ids[scalar].tolist(), s[scalar].tolist()
-                x_e[scalar] = [self._surface_fn[i](x) for i, x in zip(envs, at)]
-                slope[scalar] = [self._slope_fn[i](x) for i, x in zip(envs, at)]
+        for cls, sel, p, base in groups:
+            at = s[sel]
+            x_e[sel] = base + cls.offset_array(p, at)
+            slope[sel] = cls.slope_array(p, at)
+        if scalar is not None:
+            sel, envs = scalar
+            at = s[sel].tolist()
+            x_e[sel] = [self._surface_fn[i](x) for i, x in zip(envs, at)]
+            slope[sel] = [self._slope_fn[i](x) for i, x in zip(envs, at)]
         return x_e, slope
+
+    def _surface_groups(self, ids: np.ndarray) -> tuple:
+        """For sub-envs ``ids``: their x_e, and per profile kind present (flat aside) its class, the
+        positions in ``ids`` (a slice where contiguous), its parameter rows and x_e; the positions and
+        sub-envs of a kind without the array form (or None). Cached per set of sub-envs until an episode
+        begins (the steps of one period ask for the same few sets)."""
+        key = ids.tobytes()
+        hit = self._groups_cache.get(key)
+        if hit is not None:
+            return hit
+        codes = self._profile_code[ids]
+        x_e0 = self.x_e0[ids]
+        groups = []
+        for c, cls in enumerate(self._profile_classes):
+            sel = np.flatnonzero(codes == c)
+            if len(sel):
+                j = ids[sel]
+                at = slice(sel[0], sel[-1] + 1) if sel[-1] - sel[0] + 1 == len(sel) else sel
+                groups.append((cls, at, self._profile_params[j].copy(), x_e0[sel]))
+        sel = np.flatnonzero(codes == -2)
+        out = (x_e0, groups, (sel, ids[sel].tolist()) if len(sel) else None)
+        if len(self._groups_cache) > 64:
+            self._groups_cache.clear()
+        self._groups_cache[key] = out
+        return out
 
     def _update_wall(self, ids: np.ndarray, sub: np.ndarray, s: np.ndarray | None = None,
                      surface: tuple[np.ndarray, np.ndarray] | None = None) -> None:

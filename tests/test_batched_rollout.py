@@ -51,14 +51,18 @@ def test_bad_input():
         run_episodes([make_controller("lee_buss:tuned")], [], [0])
 
 
-def test_run_jobs_batched_backend_gives_the_pool_records():
+@pytest.mark.parametrize("cpus", ["threads", "processes"])
+def test_run_jobs_batched_backend_gives_the_pool_records(cpus, monkeypatch):
+    import fti.evaluation
     from fti.evaluation import run_jobs
+
+    monkeypatch.setattr(fti.evaluation, "BATCHED_CPUS", cpus)  # how the two CPUs below are used
 
     fast = _short("paper/fig6", 0.3, control_hz=250).to_config()  # another rate: its own batch
     jobs = [("lee_buss:tuned", _short("paper/fig9", 0.4).to_config(), 0), ("seraji_colbaugh:tuned", fast, 1),
             ("lee_buss:tuned", _short("paper/fig6", 0.35).to_config(), 2)]
     pool = run_jobs(jobs)
-    batched = run_jobs(jobs, backend="batched", batch_size=2)
+    batched = run_jobs(jobs, backend="batched", batch_size=2, workers=2)
     for a, b in zip(pool, batched):
         trace_a, trace_b = a.pop("trace"), b.pop("trace")
         assert a == b
