@@ -58,6 +58,8 @@ R_TOOL = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
 Q_TOOL = np.zeros(4)
 mujoco.mju_mat2Quat(Q_TOOL, R_TOOL.ravel())
 
+_arm_table = kernel.arm_table  # looked up once: torques runs every control step
+
 # Seed for the start-pose IK (elbow up, wrist bent down toward the wall).
 Q_SEED = np.array([0.0, 0.5, 0.0, 1.6, 0.0, -0.5, 0.0])
 
@@ -142,7 +144,7 @@ class InnerLoop:
         t[kernel.T_NM] = self.m.nM
         t[kernel.T_POSTURE], t[kernel.T_PAR], t[kernel.T_WORK] = (
             self._q_posture.ctypes.data, self._par.ctypes.data, self._work.ctypes.data)
-        self._d = self._cmd = self._keep = None
+        self._d = self._p_in = self._v_in = self._out_in = self._keep = None
 
     @property
     def q_posture(self) -> np.ndarray:
@@ -162,8 +164,10 @@ class InnerLoop:
             t[slot] = arr.ctypes.data
         self._d = d
 
-    def _point(self, p_c, v_ff, out) -> None:
-        """Point the table at the command and output arrays (float64, contiguous, their sizes)."""
+    def _point(self, d: mujoco.MjData, p_c, v_ff, out) -> None:
+        """Point the table at d and at the command and output arrays (float64, contiguous, their sizes)."""
+        if d is not self._d:
+            self._bind(d)
         nv = self.m.nv
         p, v = (np.ascontiguousarray(x, dtype=np.float64) for x in (p_c, v_ff))
         if p.shape != (3,) or v.shape != (3,):
@@ -174,12 +178,14 @@ class InnerLoop:
         t = self._table
         t[kernel.T_PC], t[kernel.T_VFF], t[kernel.T_OUT] = p.ctypes.data, v.ctypes.data, out.ctypes.data
         self._keep = (p, v, out)  # alive while pointed at
-        # the same arrays next call need no new pointing, unless they were converted (copies)
-        self._cmd = (p_c, v_ff, out) if p is p_c and v is v_ff else None
+        # the same arrays next call need no new pointing, unless they were converted (copies: re-read)
+        converted = p is not p_c or v is not v_ff
+        self._p_in, self._v_in, self._out_in = (None, None, None) if converted else (p_c, v_ff, out)
 
     def __getstate__(self):
         """Pickle and copy.deepcopy without the bound data and the addresses: re-pointed after."""
-        return {k: v for k, v in self.__dict__.items() if k not in ("_d", "_cmd", "_keep", "_table")}
+        return {k: v for k, v in self.__dict__.items()
+                if k not in ("_d", "_p_in", "_v_in", "_out_in", "_keep", "_table")}
 
     def __setstate__(self, state):
         self.__dict__.update(state)
@@ -201,14 +207,11 @@ class InnerLoop:
         Needs the position- and velocity-dependent quantities of ``d`` up to date
         (after ``mj_step1`` or ``mj_forward``). MuJoCo clamps the torques to the motors' ctrlrange.
         """
-        if d is not self._d:
-            self._bind(d)
         if out is None:
             out = self._tau
-        cmd = self._cmd
-        if cmd is None or p_c is not cmd[0] or v_ff is not cmd[1] or out is not cmd[2]:
-            self._point(p_c, v_ff, out)
-        kernel.arm_table(self._table)
+        if d is not self._d or p_c is not self._p_in or v_ff is not self._v_in or out is not self._out_in:
+            self._point(d, p_c, v_ff, out)
+        _arm_table(self._table)
         return out
 
 
