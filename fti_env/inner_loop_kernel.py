@@ -25,9 +25,12 @@ bit, signed zeros included, on random states, singular arms and clamped Cholesky
   transposed), ``J J'`` (``dsyrk``) and ``J' y`` (``dgemv``), in the order of numpy's OpenBLAS
   0.3 kernels for its Haswell core (AVX2 with FMA), written out with explicit fused multiply-adds
   (``llvm.fma``, exact on every machine). So the trajectories are those computed before the
-  kernel on a machine whose numpy runs those kernels (this project's: ``scipy_openblas_get_corename``
+  kernel on a machine whose numpy runs those kernels (this project's: ``openblas_get_corename``
   says Haswell), and the inner loop's bits no longer depend on the CPU's BLAS kernel nor on the
-  installed MuJoCo's helpers (the solve's order changed between MuJoCo 4.0 and 4.1).
+  installed MuJoCo's helpers (the solve's order changed between MuJoCo 4.0 and 4.1). Where
+  numpy's OpenBLAS picks another core (SkylakeX, Zen, arm64, ...), ``np.dot`` itself gives other
+  last bits: there the test compares the kernel with the np.dot reference within the rounding
+  (a tolerance), and the single and the vector env still agree bit for bit (both run this kernel).
 
 The kernel is written for the 7-DoF arm of :mod:`fti_env.arm` (the three products are spelled out
 for 7 joints and a 6-D task); :func:`model_constants` checks the model.

@@ -8,8 +8,12 @@ independent computation of the same arithmetic. The states are random joint angl
 large and tiny damping, and the tool exactly at its desired orientation.
 
 The products' operation order is that of numpy's OpenBLAS on its Haswell core (see the kernel's
-docstring): the comparison with np.dot runs where numpy's BLAS is that core, elsewhere it is
-skipped (the kernel's bits do not depend on the machine; np.dot's do).
+docstring). The kernel's bits are the same on every machine; np.dot's follow the BLAS kernel numpy
+picks for the CPU. So the comparison is exact where numpy's OpenBLAS runs its Haswell core (asked
+of the library itself, ``openblas_get_corename``), and elsewhere (another core, another BLAS, or
+the core unknown) a tolerance of 1e-13 times the condition number of J J' + lambda^2 I, relative
+to the torques' size: the products then differ in their last bits, the 6x6 solve amplifies that
+by at most its condition number. The Cholesky test involves no BLAS and is exact everywhere.
 """
 
 import copy
@@ -42,9 +46,16 @@ def _openblas_core() -> str | None:
     return None
 
 
-HASWELL_BLAS = pytest.mark.skipif(_openblas_core() != "Haswell",
-                                  reason="np.dot's bits are those of numpy's OpenBLAS core; the kernel's order "
-                                         f"is Haswell's, this numpy's is {_openblas_core()}")
+EXACT = _openblas_core() == "Haswell"  # np.dot computes in the kernel's order (see the module docstring)
+
+
+def _assert_same(got, ref, cond):
+    """Bit for bit (signed zeros included) where np.dot runs the kernel's order; else within the
+    rounding of the products amplified by the solve's condition number ``cond``."""
+    if EXACT:
+        assert np.array_equal(got.view(np.int64), ref.view(np.int64)), (got, ref)
+    else:
+        np.testing.assert_allclose(got, ref, rtol=0, atol=1e-13 * cond * max(1.0, float(np.max(np.abs(ref)))))
 
 
 def reference_torques(m, d, site, gains: InnerLoopGains, q_posture, p_c, v_ff):
@@ -106,7 +117,6 @@ def _kernel(inner: InnerLoop, d, p_c, v_ff, q_posture):
     return inner.torques(d, p_c, v_ff).copy()
 
 
-@HASWELL_BLAS
 @pytest.mark.parametrize("kind", ["random", "singular"])
 def test_kernel_equals_the_c_helpers_bit_for_bit(kind):
     m = load_model()
@@ -119,10 +129,9 @@ def test_kernel_equals_the_c_helpers_bit_for_bit(kind):
         p_c, v_ff, q_posture = _random_state(m, d, rng, kind)
         ref = reference_torques(m, d, site, gains, q_posture, p_c, v_ff)
         got = _kernel(inner, d, p_c, v_ff, q_posture)
-        assert np.array_equal(got.view(np.int64), ref.view(np.int64)), (got, ref)  # signed zeros too
+        _assert_same(got, ref, 1.0 if EXACT else np.linalg.cond(_jjt_plus(m, d, site, gains.damping**2)))
 
 
-@HASWELL_BLAS
 def test_kernel_at_the_desired_orientation_and_rank_deficient():
     """The tool exactly at Q_TOOL (quat2Vel's small-axis branch), and a zero-damping-like A whose
     Cholesky pivots go negative (the clamp that clears a column)."""
@@ -137,7 +146,10 @@ def test_kernel_at_the_desired_orientation_and_rank_deficient():
     for p_c in (d.site_xpos[site].copy(), d.site_xpos[site] + 1e-3):
         ref = reference_torques(m, d, site, gains, posture, p_c, np.zeros(3))
         got = _kernel(InnerLoop(m, gains), d, p_c, np.zeros(3), posture)
-        assert np.array_equal(got, ref)
+        _assert_same(got, ref, 1.0 if EXACT else np.linalg.cond(_jjt_plus(m, d, site, gains.damping**2)))
+    if not EXACT:
+        pytest.skip("the clamped-pivot cases below compare nan and inf patterns, which another BLAS order "
+                    f"can change (numpy's OpenBLAS core here: {_openblas_core()})")
     # straight arm, no damping to speak of (lambda^2 underflows to 0): JJ' is singular to rounding
     clamped = 0
     rng = np.random.default_rng(3)
