@@ -47,12 +47,13 @@ BASELINES := pure_impedance:paper lee_buss:paper lee_buss:paper_sampled lee_buss
 POLICIES := ppo sac
 METHODS := residual_sc residual_sc_dr residual_lb gain_v1 direct
 
+# on the batched plant (fti eval --backend batched): each suite's baselines and policies in one run (one batch,
+# each its own results file, <controller>.json with ':' as '-'); the same results as --backend pool, faster
 leaderboard: $(STAMP) ## every baseline and pretrained policy on paper, dev and test, every trained method (all its seeds) on test -> LEADERBOARD.md
 	for suite in paper dev test; do \
-	  for c in $(BASELINES); do $(FTI) eval $$c --suite $$suite --workers 2 --quiet --out $(RESULTS)/$$suite/$$(echo $$c | tr ':' '-').json || exit 1; done; \
-	  for p in $(POLICIES); do $(FTI) eval --policy $$p --suite $$suite --workers 2 --quiet --out $(RESULTS)/$$suite/policy-$$p.json || exit 1; done; \
+	  $(FTI) eval $(BASELINES) $(addprefix policy:,$(POLICIES)) --suite $$suite --backend batched --quiet --out-dir $(RESULTS)/$$suite || exit 1; \
 	done
-	for m in $(METHODS); do $(FTI) eval --policy agents/trained/$$m/seed* --method $$m --suite test --workers 2 --quiet --out $(RESULTS)/test/method-$$m.json || exit 1; done
+	for m in $(METHODS); do $(FTI) eval --policy agents/trained/$$m/seed* --method $$m --suite test --backend batched --quiet --out $(RESULTS)/test/method-$$m.json || exit 1; done
 	$(FTI) leaderboard $(RESULTS)/paper $(RESULTS)/dev $(RESULTS)/test --out LEADERBOARD.md
 
 tune: $(STAMP)      ## re-run the gain search of every tunable baseline (writes configs/tuned/)

@@ -73,8 +73,13 @@ def _extra_row(extra: dict, has_extra: dict, key: str, n_max: int, n: int) -> np
     return extra[key]
 
 
-def run_episodes(controllers: list, scenarios: list[Scenario], seeds: list[int], nthread: int = 1) -> list[Trace]:
-    """One trace per (controller, scenario, seed), as ``run_episode(env, controller, seed, scenario)``."""
+def run_episodes(controllers: list, scenarios: list[Scenario], seeds: list[int], nthread: int = 1,
+                 progress=None) -> list[Trace]:
+    """One trace per (controller, scenario, seed), as ``run_episode(env, controller, seed, scenario)``.
+
+    ``progress(episodes)``, if given, is called every 100 steps and at the end with the episodes done since
+    its last call, counted in fractions (each step of an episode of n steps is 1 / n; an episode that ends
+    early counts its rest then); the calls sum to N."""
     n = len(controllers)
     if n == 0 or len(scenarios) != n or len(seeds) != n:
         raise ConfigError(f"episodes: need as many controllers, scenarios and seeds (>= 1), got "
@@ -95,6 +100,8 @@ def run_episodes(controllers: list, scenarios: list[Scenario], seeds: list[int],
     reasons: list[str | None] = [None] * n
     live = np.ones(n, bool)
     actions = np.zeros((n, 1), np.float32)
+    per_step = 1.0 / np.array([sc.n_control_steps for sc in venv.scenarios], dtype=float)
+    reported = 0.0
     k = 0
     while True:
         stepping = []
@@ -130,6 +137,12 @@ def run_episodes(controllers: list, scenarios: list[Scenario], seeds: list[int],
             actions[ended] = 0.0
             if not live.any():
                 break
+        if progress is not None and k % 100 == 0:
+            done = float(np.minimum(k * per_step, 1.0)[live].sum() + (n - live.sum()))
+            progress(done - reported)
+            reported = done
+    if progress is not None:
+        progress(n - reported)
     traces = []
     for i in range(n):
         sc = venv.scenarios[i]

@@ -30,7 +30,7 @@ import numpy as np
 from fti_env.validation import ConfigError, as_int
 from fti_env.vector_env import ForceTrackingVectorEnv
 
-NUM_ENVS = (1, 8, 32, 128)
+NUM_ENVS = (1, 8, 32, 128, 512, 1024)  # the best ratio is at the large batches, where the per-step Python is amortised
 ACTION = 0.05  # x_c 1 cm behind x_d: pressing on the wall
 
 

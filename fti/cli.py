@@ -369,7 +369,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--repeats", type=int, default=7)
     s.add_argument("--json", nargs="?", const="-", metavar="PATH",
                    help="print the measurements as one JSON object (or, with PATH, write them there too)")
-    s.add_argument("--num-envs", type=int, nargs="+", default=[1, 8, 32, 128],
+    s.add_argument("--num-envs", type=int, nargs="+", default=[1, 8, 32, 128, 512, 1024],
                    help="sub-env counts of the vector env to time")
     s.add_argument("--threads", type=int, default=None, help="physics threads of the vector env [CPU count]")
     s.set_defaults(func=cmd_bench)

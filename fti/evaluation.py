@@ -130,7 +130,9 @@ def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool
 
     backend = choice("backend", backend, BACKENDS)
     batch_size = as_int("batch_size", batch_size, low=1)
-    bar = tqdm(total=len(jobs), desc=desc, disable=not progress, unit="ep")
+    # episodes done (the batched backend counts running ones in fractions: steps done / steps), elapsed, ETA
+    bar = tqdm(total=len(jobs), desc=desc, disable=not progress, unit="ep",
+               bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.0f}/{total} episodes [{elapsed}<{remaining}]")
     records = []
     if backend == "batched":
         records = _run_batched_on(jobs, batch_size, bar, workers)
@@ -239,10 +241,9 @@ def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar, thread
         for start in range(0, len(idx), batch_size):
             chunk = idx[start:start + batch_size]
             traces = run_episodes([controllers.new(jobs[i][0]) for i in chunk], [scenarios[i] for i in chunk],
-                                  [jobs[i][2] for i in chunk], nthread=threads)
+                                  [jobs[i][2] for i in chunk], nthread=threads, progress=bar.update)
             for i, trace in zip(chunk, traces):
                 records[i] = episode_record(jobs[i][0], scenarios[i], jobs[i][2], trace)
-            bar.update(len(chunk))
     return records
 
 

@@ -32,7 +32,10 @@ def test_batched_traces_equal_per_episode_traces():
     specs = ["lee_buss:tuned", "seraji_colbaugh:tuned", "lee_buss:tuned", "lee_buss:paper", "admittance_pi:tuned",
              "pure_impedance:paper"]
     seeds = [0, 1, 2, 3, 4, 5]
-    batched = run_episodes([make_controller(s) for s in specs], scenarios, seeds)
+    calls = []
+    batched = run_episodes([make_controller(s) for s in specs], scenarios, seeds, progress=calls.append)
+    # the progress calls: episodes done in fractions, never negative, summing to the batch
+    assert len(calls) > 2 and min(calls) >= 0.0 and sum(calls) == pytest.approx(len(specs), abs=1e-9)
     env = gym.make("FTI/ForceTracking-v0", scenario="paper/fig6")
     ended_early = 0
     for spec, sc, seed, got in zip(specs, scenarios, seeds, batched):
