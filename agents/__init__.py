@@ -6,7 +6,11 @@ Importing it registers the ids built over a law:
   runs inside ``step`` (frozen);
 - ``FTI/GainTuning-v1`` (:mod:`agents.gain_tuning_v1`): v0 plus an online k_e estimate and the loop
   speed against its sampled limit, as features and as an action axis;
-- ``FTI/Residual-v0`` (:mod:`agents.residual_v0`): a bounded correction to a classical law's x_dc.
+- ``FTI/Residual-v0`` (:mod:`agents.residual_v0`): a bounded correction to a classical law's x_dc;
+- ``FTI/Residual-v1`` (:mod:`agents.residual_v1`): SC tuned with a policy-set approach boost (push factor,
+  stop fraction) during the first contact; the rest of the episode is SC.
+
+GainTuning-v0/v1 and Residual-v0 have native vector envs (:mod:`agents.decision_vector_env`).
 """
 
 from gymnasium.envs.registration import register
@@ -19,3 +23,4 @@ register(id="FTI/GainTuning-v1", entry_point="agents.gain_tuning_v1:GainTuningV1
          vector_entry_point="agents.decision_vector_env:gain_tuning_v1")
 register(id="FTI/Residual-v0", entry_point="agents.residual_v0:ResidualEnv",
          vector_entry_point="agents.decision_vector_env:residual_v0")
+register(id="FTI/Residual-v1", entry_point="agents.residual_v1:ResidualV1Env")

@@ -60,8 +60,14 @@ def _direct(env_kwargs: dict):
     return schedule_from_kwargs(env_kwargs)
 
 
+def _residual_v1(env_kwargs: dict):
+    from agents.residual_v1 import schedule_from_kwargs
+
+    return schedule_from_kwargs(env_kwargs)
+
+
 SCHEDULES = {"FTI/GainTuning-v0": _gain_v0, "FTI/GainTuning-v1": _gain_v1, "FTI/Residual-v0": _residual,
-             "FTI/ForceTracking-v1": _direct}
+             "FTI/Residual-v1": _residual_v1, "FTI/ForceTracking-v1": _direct}
 
 
 class PolicyController:
@@ -101,7 +107,8 @@ class PolicyController:
             self._decide(self.schedule.reset(obs, self._dt_s, self._x_dc_scale_m))
         else:
             self.schedule.observe(obs)
-            if self._k % self.n == 0:
+            # a schedule may stop asking for decisions (``deciding`` False: Residual-v1 after its boost)
+            if self._k % self.n == 0 and getattr(self.schedule, "deciding", True):
                 self._decide(self.schedule.features())
         self._k += 1
         return self.schedule.act(obs)

@@ -13,7 +13,7 @@ never reads: ``eval_freq`` (env steps between evaluations), ``n_eval_episodes``,
 A run writes ``runs/<algo>/<id>/`` (id ``seed<seed>`` unless ``--run-dir``):
 ``config.yml`` (the run record: algo, seed, env id, the env's settings and fti's),
 ``versions.json``, ``monitor/`` (``Monitor`` CSVs; an env id with a native vector env, its
-``vector_entry_point`` (every id here), trains on it through :mod:`agents.sb3_vec_env`, else,
+``vector_entry_point`` (all but Residual-v1), trains on it through :mod:`agents.sb3_vec_env`, else,
 and always with ``randomize``, on SB3's ``DummyVecEnv``; ``summary.json``'s ``vec_env`` says
 which), ``tb/`` (TensorBoard: SB3's scalars plus, at every evaluation, ``fti/force_rmse_n``,
 ``fti/score``, ``fti/failure_rate`` and ``fti/termination/<reason>`` on the eval scenarios), ``curves.jsonl`` (the same numbers,
@@ -43,7 +43,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from fti_env.validation import ConfigError, as_int, check_keys
 
-ENV_IDS = ("FTI/GainTuning-v0", "FTI/GainTuning-v1", "FTI/Residual-v0", "FTI/ForceTracking-v1")
+ENV_IDS = ("FTI/GainTuning-v0", "FTI/GainTuning-v1", "FTI/Residual-v0", "FTI/Residual-v1", "FTI/ForceTracking-v1")
 ZOO_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_kwargs", "policy_kwargs")
 FTI_KEY = "fti"
 FTI_KEYS = ("eval_freq", "n_eval_episodes", "checkpoint_freq", "nthread")

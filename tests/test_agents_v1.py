@@ -213,8 +213,8 @@ def test_residual_trains_on_the_vector_env_or_randomised_on_dummy_vec_env(tmp_pa
 
 
 def test_shipped_configs_train_on_the_native_vector_env():
-    """Every shipped config but the randomised one names an env id with a vector env and several sub-envs;
-    SAC's updates per decision stay one (gradient_steps = n_envs at train_freq 1)."""
+    """Every shipped config of an env id with a vector env (all but Residual-v1), unless randomised, trains on it
+    with several sub-envs; SAC's updates per decision stay one (gradient_steps = n_envs at train_freq 1)."""
     import gymnasium as gym
 
     from agents.train import load_config
@@ -223,7 +223,7 @@ def test_shipped_configs_train_on_the_native_vector_env():
     for path in sorted(config_path("agents", "ppo.yml").parent.glob("*.yml")):
         algo = "sac" if path.stem == "sac" else "ppo"
         env_id, cfg, _ = load_config(path, algo)
-        if cfg.get("env_kwargs", {}).get("randomize"):
+        if cfg.get("env_kwargs", {}).get("randomize") or env_id == "FTI/Residual-v1":
             continue
         assert gym.spec(env_id).vector_entry_point is not None and cfg["n_envs"] > 1, path.name
         if algo == "sac":
