@@ -129,12 +129,10 @@ class BoostSchedule:
             raise ConfigError(f"boost: expected true or false, got {boost!r}")
         self.boost_enabled = boost
         self.max_boost_s = positive("max_boost_s", max_boost_s)
-        self.base = law
+        self._law = self.base = law
 
     def reset(self, obs: np.ndarray, dt_s: float, x_dc_scale_m: float) -> np.ndarray:
-        from baselines.registry import make_controller
-
-        self.base = make_controller(self.base_spec)
+        self.base = type(self._law)(self._law.gains)  # a fresh law of the same gains (no YAML read per episode)
         self.base.reset(dt_s, x_dc_scale_m)
         self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
         self.k = 0  # control steps acted
