@@ -208,7 +208,8 @@ class DecisionVectorEnv(VectorEnv):
 
 
 def gain_tuning_v1(num_envs: int, scenario: Any = "random/train", control_steps_per_decision: int = 10,
-                   randomize: dict | None = None, render_mode: str | None = None, nthread: int = 1) -> DecisionVectorEnv:
+                   randomize: dict | None = None, render_mode: str | None = None,
+                   nthread: int = 1) -> DecisionVectorEnv:
     """``FTI/GainTuning-v1``'s vector_entry_point (``nthread``: the plant's physics threads)."""
     from agents.batched_schedules import BatchedGainSchedulerV1
 

@@ -234,9 +234,10 @@ def measure_training(config, algo: str = "ppo", n_envs=None, decisions: int = 40
     med = {k: statistics.median(v) for k, v in rates.items()}
     cpu = {k: statistics.median(v) for k, v in cpu_rates.items()}
     return {"config": str(config), "algo": algo, "env_id": env_id, "config_n_envs": n_cfg, "repeats": repeats,
-            "nthread": own["nthread"],
-            "settings": settings, "decisions_per_s": med, "ratio_to_n_envs_1": {k: v / med["1"] for k, v in med.items()},
-            # per CPU second of this process (one thread: physics and torch): what a shared machine's load distorts least
+            "nthread": own["nthread"], "settings": settings, "decisions_per_s": med,
+            "ratio_to_n_envs_1": {k: v / med["1"] for k, v in med.items()},
+            # per CPU second of this process (physics and torch on one thread unless fti.nthread): what a shared
+            # machine's load distorts least
             "decisions_per_cpu_s": cpu, "cpu_ratio_to_n_envs_1": {k: v / cpu["1"] for k, v in cpu.items()},
             "cpu_count": os.cpu_count(), "load_average_1min": os.getloadavg()[0], "runs": rates, "cpu_runs": cpu_rates}
 
@@ -349,21 +350,28 @@ def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) 
             "mj_step_slowdown_with_python_thread": statistics.median(spin_ratio), "runs": rates}
 
 
-if __name__ == "__main__":  # python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...]|backends]
+if __name__ == "__main__":  # python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...] [--decisions K]|backends]
     import json
     import sys
 
     what = sys.argv[1] if len(sys.argv) > 1 else "ppo"
     if what not in ("ppo", "train", "backends"):
-        raise SystemExit(f"usage: python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...]|backends], got {what!r}")
+        raise SystemExit(f"usage: python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...]|backends], "
+                         f"got {what!r}")
     if what == "ppo":
         env_id = sys.argv[2] if len(sys.argv) > 2 else "FTI/ForceTracking-v0"
         print(json.dumps(measure_ppo(env_id=env_id)))
     elif what == "train":
-        if len(sys.argv) < 3:
-            raise SystemExit("usage: python -m fti.bench train CONFIG [ALGO] [N ...] (N: n_envs to time besides 1)")
-        algo = sys.argv[3] if len(sys.argv) > 3 else "ppo"
-        counts = [int(x) for x in sys.argv[4:]] or None
-        print(json.dumps(measure_training(sys.argv[2], algo, n_envs=counts)))
+        import argparse
+
+        p = argparse.ArgumentParser(prog="python -m fti.bench train")
+        p.add_argument("config")
+        p.add_argument("algo", nargs="?", default="ppo", choices=["ppo", "sac"])
+        p.add_argument("n_envs", nargs="*", type=int, help="n_envs to time besides 1 (default: the config's)")
+        p.add_argument("--decisions", type=int, default=4096, help="decisions per timing (PPO: whole rollouts)")
+        p.add_argument("--repeats", type=int, default=3)
+        a = p.parse_args(sys.argv[2:])
+        print(json.dumps(measure_training(a.config, a.algo, n_envs=a.n_envs or None, decisions=a.decisions,
+                                          repeats=a.repeats)))
     else:
         print(json.dumps(measure_backends()))
