@@ -157,6 +157,11 @@ class InnerLoop:
 
     def _bind(self, d: mujoco.MjData) -> None:
         """Point the table at d's arrays (their memory is fixed for the data's life; self._d keeps it)."""
+        m = self.m
+        if d.qvel.shape != (m.nv,) or d.M.shape != (m.nM,) or d.subtree_com.shape != (m.nbody, 3) \
+                or d.site_xpos.shape != (m.nsite, 3):
+            raise ValueError("d: an MjData of another model than the inner loop's (the kernel reads its arrays "
+                             "without bounds checks)")
         t, k = self._table, kernel
         for slot, arr in ((k.T_CDOF, d.cdof), (k.T_COM, d.subtree_com[self._root]), (k.T_XPOS, d.site_xpos[self.site]),
                           (k.T_XMAT, d.site_xmat[self.site]), (k.T_QPOS, d.qpos), (k.T_QVEL, d.qvel), (k.T_M, d.M),

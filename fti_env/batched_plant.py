@@ -106,8 +106,6 @@ class BatchedInnerLoop:
     (:func:`fti_env.inner_loop_kernel.rows_torques`, one call for all the arms asked), so every
     arm computes the bits the single env computes (``tests/test_inner_loop_kernel.py``)."""
 
-    small_n = 64  # unused (one kernel for any N): kept until tests/test_vector_env.py drops its monkeypatch
-
     def __init__(self, model: mujoco.MjModel, gains: InnerLoopGains | None = None):
         self._model = model
         site = model.site("tool_tip").id
@@ -128,11 +126,19 @@ class BatchedInnerLoop:
             if len(self._all) != phys.num_envs:
                 self._all = np.arange(phys.num_envs, dtype=np.int64)
             ids = self._all
-        out = np.empty((len(ids), phys.model.nv))
-        kernel.rows_torques(np.asarray(ids, dtype=np.int64), self._site, self._root, phys.cdof, phys.subtree_com,
-                            phys.site_xpos, phys.site_xmat, phys.qpos, phys.qvel, phys.M, phys.qfrc_bias,
-                            np.ascontiguousarray(p_c, dtype=float), np.ascontiguousarray(v_ff, dtype=float),
-                            np.ascontiguousarray(q_posture, dtype=float), self._par, self._idx, out)
+        ids = np.asarray(ids, dtype=np.int64)
+        n, nv = len(ids), phys.model.nv
+        p_c, v_ff, q_posture = (np.ascontiguousarray(x, dtype=float) for x in (p_c, v_ff, q_posture))
+        # the kernel indexes without bounds checks: the shapes and rows are checked here
+        if p_c.shape != (n, 3) or v_ff.shape != (n, 3) or q_posture.shape != (n, N_JOINTS):
+            raise ValueError(f"p_c, v_ff, q_posture: expected shapes ({n}, 3), ({n}, 3), ({n}, {N_JOINTS}) for "
+                             f"{n} sub-envs, got {p_c.shape}, {v_ff.shape}, {q_posture.shape}")
+        if n and (ids.min() < 0 or ids.max() >= phys.num_envs):
+            raise ValueError(f"ids: expected sub-envs in [0, {phys.num_envs}), got {ids.tolist()}")
+        out = np.empty((n, nv))
+        kernel.rows_torques(ids, self._site, self._root, phys.cdof, phys.subtree_com, phys.site_xpos,
+                            phys.site_xmat, phys.qpos, phys.qvel, phys.M, phys.qfrc_bias, p_c, v_ff, q_posture,
+                            self._par, self._idx, out)
         return out
 
 

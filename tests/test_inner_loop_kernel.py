@@ -263,3 +263,20 @@ def test_inner_loop_reads_the_command_each_call_whatever_its_type():
     for bad in (np.zeros(7, np.float32), np.zeros(6), np.zeros(14)[::2]):
         with pytest.raises(ValueError, match="out"):
             inner.torques(d, p_c, v_ff, out=bad)
+
+
+def test_bad_arrays_are_refused_before_the_kernel_reads_them():
+    """The kernel reads without bounds checks: wrong sizes, rows or another model's data are errors."""
+    m = load_model()
+    with pytest.raises(ValueError, match="another model"):
+        InnerLoop(m).torques(mujoco.MjData(mujoco.MjModel.from_xml_string("<mujoco><worldbody/></mujoco>")),
+                             np.zeros(3), np.zeros(3))
+    phys = CpuPhysics(3, 2000)
+    phys.reset(np.arange(3), np.zeros((3, 7)))
+    batched = BatchedInnerLoop(phys.model)
+    z3, z7 = np.zeros((2, 3)), np.zeros((2, 7))
+    with pytest.raises(ValueError, match="ids"):
+        batched.torques(phys, np.array([1, 3]), z3, z3, z7)
+    with pytest.raises(ValueError, match="p_c"):
+        batched.torques(phys, np.array([0, 1]), np.zeros((1, 3)), z3, z7)
+    assert batched.torques(phys, np.array([0, 2]), z3, z3, z7).shape == (2, 7)
