@@ -9,7 +9,11 @@ on its own trace and scenario alone (:mod:`fti.score`, no reference run).
 The seam: :func:`run_jobs` runs a list of (controller spec, scenario config,
 seed) jobs and returns one record per episode, in job order: in this process,
 or in a local process pool with ``workers > 1`` (each worker builds its own
-env). :func:`evaluate` builds the jobs and the results dict from the records.
+env), or (``backend="batched"``) as one batch on the batched plant, its physics
+on ``workers`` threads (:mod:`fti.batched_rollout`; the same records, bit for
+bit). :func:`evaluate` builds the jobs and the results dict from the records;
+:func:`evaluate_each` evaluates several controllers, each its own results,
+with their episodes in one :func:`run_jobs` call (``fti eval A B ...``).
 
 A learned *method* is evaluated as all of its training runs at once
 (``controller_specs`` with several entries, e.g. one ``policy:<path>`` per

@@ -34,8 +34,9 @@ the default ramp_slope 0.1 a 3 mm step is 30 mm long, the slope of the paper's i
 
 Each kind is one class below, registered under its ``kind`` name with
 :func:`register_profile`: it owns its parameters (dataclass fields with their
-defaults), their bounds (``LIMITS``), ``offset``, ``slope``, its kinks and its
-random draw (:meth:`WallProfile.draw`, whose ranges are data in the family YAML,
+defaults), their bounds (``LIMITS``), ``offset``, ``slope`` (and their array form for many
+profiles at once, ``offset_array``/``slope_array``, the scalar bits, used by the vector env), its
+kinks and its random draw (:meth:`WallProfile.draw`, whose ranges are data in the family YAML,
 :mod:`fti_env.scenario_family`). Adding a kind is one class here plus its ranges
 in ``configs/scenarios/random/*.yaml``.
 """
