@@ -93,7 +93,7 @@ def measure(scenario: str = "paper/fig6", n_steps: int = 2000, repeats: int = 7,
         rates["env_unwrapped"].append(_rate(lambda k: env_steps(k, step=u.step), n_steps))
         for n in num_envs:
             t0 = time.perf_counter()
-            done = vector_steps(max(n_steps, 4 * n), n)
+            done = vector_steps(max(n_steps, 20 * n), n)  # at least 20 batch steps per timing (N = 1024: 20)
             rates[f"vector_{n}"].append(done / (time.perf_counter() - t0))
     med = {k: statistics.median(v) for k, v in rates.items()}
     raw = med["physics"]
