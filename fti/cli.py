@@ -224,7 +224,7 @@ def cmd_merge(args) -> int:
 LEADERBOARD_HEADER = """# fti leaderboard
 
 Produced by `make leaderboard` (`fti eval` of every baseline and shipped policy on each suite, of every
-trained method, all its training seeds, on `test` only, then `fti leaderboard`); definitions in
+trained method, all its training seeds, on each suite, then `fti leaderboard`); definitions in
 [docs/benchmark.md](docs/benchmark.md). Per episode, score =
 100 (1 - RMS(f - f_d) / RMS(f_d)) over the whole episode: **100 = zero force error, 0 = applies no force**,
 floor -100, a failed episode at the floor. Ranked by the mean over scenarios of the seed-mean score with a
