@@ -102,13 +102,6 @@ def boost_parameters(action) -> tuple[float, float]:
     return B_CENTRE + B_HALF_RANGE * float(a[0]), PHI_CENTRE + PHI_HALF_RANGE * float(a[1])
 
 
-def reference_rms_n(scenario) -> float:
-    """RMS(f_d) over the whole episode on the control grid t_k = k / control_hz, k = 0 .. n_control_steps."""
-    t = np.arange(scenario.n_control_steps + 1) / scenario.control_hz
-    f_d = np.array([scenario.force(float(tk)) for tk in t])
-    return float(np.sqrt(np.mean(f_d**2)))
-
-
 class BoostSchedule:
     """The law with the approach boost; the schedule both the env and the policy controller run."""
 
@@ -198,7 +191,7 @@ class ResidualV1Env(DecisionEnv):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         feats, info = super().reset(seed=seed, options=options)
         sc = self.scenario
-        self._inv_ms = 1.0 / reference_rms_n(sc) ** 2
+        self._inv_ms = 1.0 / sc.f_d_rms_n() ** 2
         n = sc.n_control_steps
         self._n_h = n if self.horizon_s is None else min(n, math.ceil(self.horizon_s * sc.control_hz - 1e-9))
         self._k = 0

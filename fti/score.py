@@ -58,10 +58,9 @@ CONFIDENCE = 0.95
 
 
 def reference_rms_n(scenario) -> float:
-    """RMS(f_d) (N) of ``scenario`` on its control grid over the whole episode: the score's fixed normaliser."""
-    t = np.arange(scenario.n_control_steps + 1) / scenario.control_hz
-    f_d = np.array([scenario.force(float(tk)) for tk in t])
-    return float(np.sqrt(np.mean(f_d**2)))
+    """RMS(f_d) (N) of ``scenario`` on its control grid over the whole episode: the score's fixed normaliser
+    (:meth:`fti_env.scenario.Scenario.f_d_rms_n`, its one home, which the learned envs' rewards use too)."""
+    return scenario.f_d_rms_n()
 
 
 def episode_score(force_rmse_n: float | None, f_d_rms_n: float, failed: bool) -> float:

@@ -33,6 +33,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from fti_env.contact import CONTACT_MODELS
 from fti_env.desired_force import DesiredForce
 from fti_env.feasibility import MAX_DURATION_S, MAX_PHYSICS_HZ, check_feasible
@@ -87,6 +89,13 @@ class Scenario:
     @property
     def n_control_steps(self) -> int:
         return int(round(self.duration_s * self.control_hz))
+
+    def f_d_rms_n(self) -> float:
+        """RMS(f_d) (N) over the whole episode on the control grid t_k = k / control_hz, k = 0 .. n_control_steps:
+        the score's fixed normaliser (:func:`fti.score.reference_rms_n`)."""
+        t = np.arange(self.n_control_steps + 1) / self.control_hz
+        f_d = np.array([self.force(float(tk)) for tk in t])
+        return float(np.sqrt(np.mean(f_d**2)))
 
     @classmethod
     def from_config(cls, cfg: Any, source: str = "scenario") -> "Scenario":
