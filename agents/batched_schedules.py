@@ -311,6 +311,11 @@ class PerEnvSchedules:
     def features(self, ids):
         return np.stack([self.schedules[i].features() for i in ids])
 
+    @property
+    def deciding(self) -> np.ndarray:
+        """Each schedule's ``deciding`` (True where it has none: it decides every ``n`` control steps)."""
+        return np.array([getattr(s, "deciding", True) for s in self.schedules])
+
     def trace(self, ids):
         rows = [self.schedules[i].trace() for i in ids]
         return {key: np.array([r[key] for r in rows]) for key in rows[0]} if rows else {}
@@ -321,3 +326,156 @@ def residual(num_envs: int, make_scalar: Callable[[], object]):
     scalar = make_scalar()
     law = batched_law(scalar.base, num_envs)
     return PerEnvSchedules(num_envs, make_scalar) if law is None else BatchedResidual(num_envs, scalar, law)
+
+
+class BatchedDirect:
+    """:class:`agents.direct.DirectSchedule` (the policy sets x_dc itself) over ``num_envs`` sub-envs."""
+
+    def __init__(self, num_envs: int, scalar):
+        self.normalize_obs = scalar.normalize_obs
+        self.n, self.observation_shape, self.action_shape = scalar.n, scalar.observation_shape, scalar.action_shape
+        self.a = np.zeros(num_envs)
+        self._last = np.zeros((num_envs, SIZE), np.float32)
+        self.x_dc_scale_m = 0.2
+
+    def reset(self, ids, obs, dt_s, x_dc_scale_m):
+        self.x_dc_scale_m = float(x_dc_scale_m)
+        self.a[ids] = 0.0
+        self._last[ids] = obs
+        return self.features(ids)
+
+    def decide(self, ids, actions):
+        self.a[ids] = np.clip(actions[:, 0], -1.0, 1.0)
+
+    def act(self, ids, obs):
+        return self.a[ids].astype(np.float32)
+
+    def observe(self, ids, obs):
+        self._last[ids] = obs
+
+    def features(self, ids):
+        from fti_env.observation import normalize
+
+        return normalize(self._last[ids], self.x_dc_scale_m) if self.normalize_obs else self._last[ids]
+
+    def trace(self, ids):
+        return {"x_dc_m": self.a[ids] * self.x_dc_scale_m}
+
+
+class BatchedBoost:
+    """:class:`agents.residual_v1.BoostSchedule` (Seraji & Colbaugh with the approach boost) over ``num_envs``
+    sub-envs, its law batched (``base_law``: :class:`baselines.batched_laws.BatchedSerajiColbaugh`).
+    ``deciding[i]``: sub-env i's boost is still on (the scalar schedule's ``deciding``)."""
+
+    def __init__(self, num_envs: int, scalar, base_law):
+        from agents import residual_v1 as rv1
+
+        self._rv1 = rv1
+        self.n, self.observation_shape, self.action_shape = scalar.n, scalar.observation_shape, scalar.action_shape
+        self.boost_enabled, self.max_boost_s = scalar.boost_enabled, scalar.max_boost_s
+        self.base = base_law
+        n = num_envs
+        self.k = np.zeros(n, np.int64)
+        self.boost_on = np.zeros(n, bool)
+        self.deciding = np.zeros(n, bool)
+        self.B, self.phi = np.zeros(n), np.zeros(n)
+        self._action = np.zeros((n, rv1.N_ACTIONS))
+        self.x_dc = np.zeros(n)
+        self._obs = np.zeros((n, SIZE), np.float32)
+        self.dt_s, self.x_dc_scale_m = math.nan, 0.2
+
+    def _set_action(self, ids, actions):
+        """:func:`agents.residual_v1.boost_parameters` row by row (clipped actions kept for the features)."""
+        rv1 = self._rv1
+        a = np.clip(actions, -1.0, 1.0)
+        self._action[ids] = a
+        self.B[ids] = rv1.B_CENTRE + rv1.B_HALF_RANGE * a[:, 0]
+        self.phi[ids] = rv1.PHI_CENTRE + rv1.PHI_HALF_RANGE * a[:, 1]
+
+    def reset(self, ids, obs, dt_s, x_dc_scale_m):
+        self.base.reset(ids, dt_s, x_dc_scale_m)
+        self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
+        self.k[ids] = 0
+        self.boost_on[ids] = self.deciding[ids] = self.boost_enabled
+        self._set_action(ids, np.zeros((len(ids), self._rv1.N_ACTIONS)))
+        self.x_dc[ids] = 0.0
+        self._obs[ids] = obs
+        return self.features(ids)
+
+    def decide(self, ids, actions):
+        on = self.deciding[ids]
+        if on.any():
+            self._set_action(ids[on], np.asarray(actions, dtype=np.float64)[on])
+
+    def act(self, ids, obs):
+        out = self.base.act(ids, obs)  # the law's state advances at every step, its output used once the boost ends
+        self.x_dc[ids] = self.base.x_dc[ids]
+        t_s = self.k[ids] * self.dt_s
+        self.k[ids] += 1
+        on = self.boost_on[ids]
+        if on.any():
+            j = ids[on]
+            f, f_d = obs[on, _F].astype(np.float64), obs[on, _FD].astype(np.float64)
+            stop = (f >= self.phi[j] * f_d) | (t_s[on] >= self.max_boost_s)
+            self.boost_on[j[stop]] = self.deciding[j[stop]] = False
+            push = ~stop
+            if push.any():
+                jj = j[push]
+                x_c = self.base.x0[jj] + self.B[jj] * f_d[push] / self.base.theta[jj, 0]
+                x_dc = obs[on][push, IDX["x_d_m"]].astype(np.float64) - x_c
+                self.x_dc[jj] = x_dc
+                rows = np.flatnonzero(on)[push]
+                out[rows] = unit_action(x_dc, self.x_dc_scale_m)
+        return out
+
+    def observe(self, ids, obs):
+        self._obs[ids] = obs
+
+    def features(self, ids):
+        rv1 = self._rv1
+        obs = self._obs[ids].astype(np.float64)
+        f_d, f, x = obs[:, _FD], obs[:, _F], obs[:, IDX["x_m"]]
+        x0 = self.base.x0[ids]
+        x0 = np.where(np.isnan(x0), x, x0)
+        k_e = self.base.theta[ids, 0]
+        o = np.empty((len(ids), rv1.N_FEATURES), np.float32)
+        o[:, 0] = f_d / rv1.F_SCALE_N
+        o[:, 1] = [math.log10(k / rv1.K_REF_N_PER_M) for k in k_e.tolist()]  # per element, as the scalar code
+        o[:, 2] = f_d / k_e / rv1.DEPTH_SCALE_M
+        with np.errstate(divide="ignore", invalid="ignore"):
+            o[:, 3] = np.where(f_d > 0, f / f_d, 0.0)
+        o[:, 4] = (x - x0) / rv1.DEPTH_SCALE_M
+        o[:, 5] = obs[:, IDX["xdot_m_per_s"]] / rv1.SPEED_SCALE_M_PER_S
+        o[:, 6] = self.k[ids] * self.dt_s / self.max_boost_s
+        o[:, 7:] = self._action[ids]
+        return o
+
+    def trace(self, ids):
+        return {**self.base.trace(ids), "x_dc_m": self.x_dc[ids], "x_dc_base_m": self.base.x_dc[ids],
+                "boost_on": self.boost_on[ids].astype(np.float64), "push_factor": self.B[ids],
+                "stop_fraction": self.phi[ids]}
+
+
+def for_schedule(num_envs: int, scalar, make_scalar: Callable[[], object]):
+    """The batched form of scalar schedule ``scalar``'s kind and parameters over ``num_envs`` sub-envs; N scalar
+    ones (``make_scalar()`` each) where there is none (a base law without a batched form, an unknown kind)."""
+    from agents.direct import DirectSchedule
+    from agents.residual_v0 import ResidualSchedule
+    from agents.residual_v1 import BoostSchedule
+
+    kind = type(scalar)
+    if kind is gs.GainScheduler:
+        return BatchedGainScheduler(num_envs, scalar.n)
+    if kind is v1.GainSchedulerV1:
+        return BatchedGainSchedulerV1(num_envs, scalar.n)
+    if kind is DirectSchedule:
+        return BatchedDirect(num_envs, scalar)
+    if kind is ResidualSchedule:
+        law = batched_law(scalar.base, num_envs)
+        if law is not None:
+            return BatchedResidual(num_envs, scalar, law)
+    if kind is BoostSchedule:
+        law = batched_law(scalar.base, num_envs)
+        if law is not None:
+            return BatchedBoost(num_envs, scalar, law)
+    return PerEnvSchedules(num_envs, make_scalar)

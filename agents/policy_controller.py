@@ -83,13 +83,23 @@ class PolicyController:
         self.label = label
         self._make_schedule = make_schedule
 
+    def new_schedule(self):
+        """An unused schedule of this policy's kind and parameters (for another episode)."""
+        import copy
+
+        return self._make_schedule() if self._make_schedule is not None else copy.deepcopy(self.schedule)
+
     def fresh(self) -> "PolicyController":
         """A new controller of the same policy for another episode: the loaded model and normaliser shared
         (``predict`` is deterministic and reads only), a schedule of its own."""
-        import copy
+        return PolicyController(self.model, self.normalizer, self.new_schedule(), self.label, self._make_schedule)
 
-        schedule = self._make_schedule() if self._make_schedule is not None else copy.deepcopy(self.schedule)
-        return PolicyController(self.model, self.normalizer, schedule, self.label, self._make_schedule)
+    @property
+    def batch_key(self) -> tuple:
+        """What the controllers of one policy share (``fresh()`` keeps it): the loaded model, its normaliser and
+        schedule factory (the batched evaluation runs the episodes of one key as one object,
+        :mod:`agents.batched_policy`)."""
+        return id(self.model), id(self.normalizer), id(self._make_schedule) if self._make_schedule else id(self)
 
     def reset(self, dt_s: float, x_dc_scale_m: float) -> None:
         self._dt_s, self._x_dc_scale_m = float(dt_s), float(x_dc_scale_m)

@@ -12,8 +12,11 @@ trace is its column, cut at its length.
 Controllers: the controllers of one law and gains that has a batched form
 (:func:`baselines.batched_laws.batched_law`: the scalar law's arithmetic elementwise,
 the same bits, checked against the scalar ``act`` and ``trace`` in its tests) act
-together, one numpy call per operation for all of them; any other controller or
-learned policy is its own object, acting on its own observation row, unchanged.
+together, one numpy call per operation for all of them; so do the episodes of one
+learned policy (:func:`agents.batched_policy.batched_policy`: its schedule batched,
+its decisions on one control step normalised together and predicted row by row, bit
+for bit a ``PolicyController`` per episode); any other controller is its own object,
+acting on its own observation row, unchanged.
 All episodes of one call share the control and physics rates.
 """
 
@@ -21,6 +24,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from agents.batched_policy import batched_policy
+from agents.policy_controller import PolicyController
 from baselines.batched_laws import batched_law
 from fti.rollout import INFO_KEYS, Trace
 from fti_env.scenario import Scenario
@@ -47,13 +52,16 @@ class _PerEnv:
 
 def _laws(controllers: list, dt_s: float, x_dc_scale_m: float) -> list[tuple[np.ndarray, object]]:
     """(member sub-envs, law) pairs: the controllers of one class and gains as one batched law where
-    :func:`baselines.batched_laws.batched_law` has one (reset for the episode), the rest one by one."""
+    :func:`baselines.batched_laws.batched_law` has one, the episodes of one learned policy
+    (``PolicyController.batch_key``) as one batched policy (each reset for the episode), the rest one by one."""
     by_law: dict[tuple, list[int]] = {}
     for i, c in enumerate(controllers):
-        by_law.setdefault((type(c), getattr(c, "gains", None)), []).append(i)
+        key = ("policy", *c.batch_key) if isinstance(c, PolicyController) else (type(c), getattr(c, "gains", None))
+        by_law.setdefault(key, []).append(i)
     laws, rest = [], []
     for members in by_law.values():
-        law = batched_law(controllers[members[0]], len(members))
+        c0 = controllers[members[0]]
+        law = batched_policy(c0, len(members)) if isinstance(c0, PolicyController) else batched_law(c0, len(members))
         if law is None:
             rest += members
         else:
