@@ -94,6 +94,7 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from fti_env import observation as obs_layout
+from fti_env import sample_kernel
 from fti_env.arm import N_JOINTS, InnerLoop, InnerLoopGains, load_model, solve_start_pose
 from fti_env.force_sensor import ForceSensor, lowpass_alpha
 from fti_env.scenario import Scenario
@@ -111,17 +112,14 @@ _OBS_WRITE_ORDER = ("f_n", "f_d_n", "e_f_n", "de_f_dt_n_per_s", "x_m", "xdot_m_p
 if _OBS_WRITE_ORDER != obs_layout.FIELDS:
     raise ImportError(f"fti_env.observation.FIELDS is {obs_layout.FIELDS}; ForceTrackingEnv._observation writes "
                       f"{_OBS_WRITE_ORDER}: update it")
-_OBJ_SITE = int(mujoco.mjtObj.mjOBJ_SITE)  # an int: the binding converts an enum on every call (~0.4 us)
-_mj_objectVelocity = mujoco.mj_objectVelocity
+_sample_kernel = sample_kernel.sample
 
 
-def _speed2_below_limit(qvel: np.ndarray) -> bool:
-    """``np.dot(qvel, qvel) < MAX_JOINT_SPEED_RAD_S**2``, the same decision, mostly without the BLAS call:
-    any rounded sum of the 7 squares (this one, BLAS's) is within 8 u s of the exact one (u = 2^-53;
-    2.2e-12 at the limit 2500), so where the plain sum is more than 1e-9 from the limit both decide
-    alike; nearer, or not finite, np.dot decides."""
-    a, b, c, d, e, f, g = qvel.tolist()
-    s = a * a + b * b + c * c + d * d + e * e + f * f + g * g
+def _speed2_below_limit(s: float, qvel: np.ndarray) -> bool:
+    """``np.dot(qvel, qvel) < MAX_JOINT_SPEED_RAD_S**2``, the same decision, mostly without the BLAS call.
+    ``s`` is the plain left-to-right sum of the 7 squares (the sample kernel's): any rounded sum of them
+    (this one, BLAS's) is within 8 u s of the exact one (u = 2^-53; 2.2e-12 at the limit 2500), so where
+    the plain sum is more than 1e-9 from the limit both decide alike; nearer, or not finite, np.dot decides."""
     if abs(s - _SPEED2_LIMIT) > 1e-9:
         return s < _SPEED2_LIMIT
     return bool(np.dot(qvel, qvel) < _SPEED2_LIMIT)
@@ -179,7 +177,8 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._site = self.model.site("tool_tip").id
         self.wall = PhysicalWall(self.model)
         self._start_pose_cache: dict[tuple[float, float], np.ndarray] = {}
-        self._vel6 = np.zeros(6)
+        self._kout = np.zeros(sample_kernel.N_OUT)  # the sample kernel's output: speed^2, x, z, xdot, zdot
+        self._xdot = self._zdot = 0.0  # the tool's velocity along x and z at the last finite sample
         self._p_c = np.zeros(3)
         self._v_ff = np.zeros(3)
         self._obs_values = (0.0,) * obs_layout.SIZE  # the last finite observation's fields
@@ -206,12 +205,14 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         new._bind_views()
         return new
 
-    _VIEWS = ("_xpos", "_qvel", "_ctrl")  # views of self.data's arrays (a copied view would not be one)
+    # views of self.data's arrays and the addresses of arrays (a copy would point at the original's)
+    _VIEWS = ("_xpos", "_qvel", "_ctrl", "_ktable")
 
     def _bind_views(self) -> None:
         self._xpos = self.data.site_xpos[self._site]
         self._qvel = self.data.qvel
         self._ctrl = self.data.ctrl[:N_JOINTS]
+        self._ktable = sample_kernel.make_table(self.model, self.data, self._site, self._kout)
     # ------------------------------------------------------------------ helpers
     @property
     def dt(self) -> float:
@@ -229,10 +230,16 @@ class ForceTrackingEnv(gym.Env, EzPickle):
             self._start_pose_cache[key] = solve_start_pose(self.model, np.array([x, 0.0, z]))
         return self._start_pose_cache[key]
 
-    def _measure(self, f_d: float) -> Sample:
-        """The wall state, the true and the measured force at the current state and time. The wall is
-        first refreshed there, so the force reported is the one the physics applies from this sample on."""
-        ws = self.wall.state_into(self._ws, self._xpos, self._t)
+    def _read_sample(self) -> tuple[float, float, float, float, float]:
+        """(joint speed^2, tool x, tool z, xdot, zdot) at the current state (:mod:`fti_env.sample_kernel`)."""
+        _sample_kernel(self._ktable)
+        return self._kout.tolist()
+
+    def _measure(self, f_d: float, x_m: float, z_m: float) -> Sample:
+        """The wall state, the true and the measured force at the current state and time, the tool at
+        (x_m, z_m). The wall is first refreshed there, so the force reported is the one the physics
+        applies from this sample on."""
+        ws = self.wall.state_at(self._ws, x_m, z_m, self._t)
         if not (self._wall_static and self._k):  # a static wall keeps what reset set
             self.wall.update(self.data, self._t, ws.s_m)
         f_true = self.wall.force_n(self.data, ws)
@@ -281,7 +288,8 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._wall_static = sc.wall.profile.kind == "flat" and not sc.wall.stiffness.switch_times_s
         mujoco.mj_forward(m, d)
         mujoco.mj_step1(m, d)
-        smp = self._sample = self._measure(sc.force(0.0))
+        _, x, z, self._xdot, self._zdot = self._read_sample()
+        smp = self._sample = self._measure(sc.force(0.0), x, z)
         self._e_f = smp.f_d_n - smp.f_measured_n
         self._de_f = 0.0
         obs = self._observation()
@@ -363,12 +371,13 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         k = self._k = self._k + 1
         t = self._t = k * period
         f_d = self._f_d(t)
+        speed2, x, z, self._xdot, self._zdot = self._read_sample()
         # MuJoCo resets the state itself (time back to 0) when it meets NaN/inf: check both
-        if not _speed2_below_limit(self._qvel) or self.data.time < t - self._t_tol:
+        if not _speed2_below_limit(speed2, self._qvel) or self.data.time < t - self._t_tol:
             smp = self._sample
             smp.f_true_n, smp.f_measured_n, smp.f_d_n, smp.diverged = 0.0, 0.0, f_d, True
             return smp
-        smp = self._measure(f_d)
+        smp = self._measure(f_d, x, z)
         e_f = f_d - smp.f_measured_n
         self._de_f += self._de_alpha * ((e_f - self._e_f) / period - self._de_f)
         self._e_f = e_f
@@ -378,11 +387,10 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         """The observation (:mod:`fti_env.observation`); after a divergence, the last finite one."""
         smp = self._sample
         if not smp.diverged:
-            vel6, ws = self._vel6, self._ws  # ws: the tool's x and s at this sample
-            _mj_objectVelocity(self.model, self.data, _OBJ_SITE, self._site, vel6, 0)
-            _, _, _, xdot, _, sdot = vel6.tolist()
-            self._obs_values = (smp.f_measured_n, smp.f_d_n, self._e_f, self._de_f, ws.x_m, xdot,  # _OBS_WRITE_ORDER
-                                ws.s_m, sdot, self._x_d_m, self._x_dc, min(1.0, self._t / self._duration_s))
+            ws = self._ws  # the tool's x and s at this sample; its velocity read with them (ds/dt = dz/dt)
+            self._obs_values = (smp.f_measured_n, smp.f_d_n, self._e_f, self._de_f, ws.x_m,  # _OBS_WRITE_ORDER
+                                self._xdot, ws.s_m, self._zdot, self._x_d_m, self._x_dc,
+                                min(1.0, self._t / self._duration_s))
         return np.array(self._obs_values, np.float32)  # a new array each step, from the last finite values
 
     def _termination(self, smp: Sample) -> str | None:

@@ -61,13 +61,13 @@ class PhysicalWall:
 
     def state(self, d: mujoco.MjData, t_s: float) -> WallState:
         """x, s, x_e(s), k_e(t) and the penetration at the current positions of ``d``."""
-        return self.state_into(WallState(0.0, 0.0, 0.0, 0.0, 0.0), d.site_xpos[self.site], t_s)
+        x, _, z = d.site_xpos[self.site].tolist()
+        return self.state_at(WallState(0.0, 0.0, 0.0, 0.0, 0.0), x, z, t_s)
 
-    def state_into(self, ws: WallState, tip_pos, t_s: float) -> WallState:
-        """:meth:`state` written into ``ws`` from the tool tip's position ``tip_pos`` (a view of
-        ``d.site_xpos[site]``); the env's per-step form, which allocates nothing."""
-        x, _, z = tip_pos.tolist()  # Python floats: cheaper to carry on than numpy scalars, the same values
-        s = self.s_m(z)
+    def state_at(self, ws: WallState, x_m: float, z_m: float, t_s: float) -> WallState:
+        """:meth:`state` written into ``ws`` for the tool tip at ``x_m`` along the normal and height ``z_m``
+        (Python floats); the env's per-step form, which allocates nothing."""
+        x, s = x_m, self.s_m(z_m)
         x_e = self.spec.surface_m(s)
         ws.x_m, ws.s_m, ws.x_e_m, ws.k_e_n_per_m, ws.penetration_m = x, s, x_e, self.spec.stiffness(t_s), x - x_e
         return ws

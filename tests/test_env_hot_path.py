@@ -16,6 +16,8 @@ def test_speed_check_decides_as_np_dot_at_and_near_the_limit():
     qvels += [np.full(7, np.nan), np.full(7, np.inf), np.zeros(7), np.array([50.0, 0, 0, 0, 0, 0, 0])]
     near = 0
     for q in qvels:
-        assert _speed2_below_limit(q) == bool(np.dot(q, q) < limit), q
+        a, b, c, d, e, f, g = q.tolist()
+        s = a * a + b * b + c * c + d * d + e * e + f * f + g * g  # the sample kernel's sum (tests/test_sample_kernel.py)
+        assert _speed2_below_limit(s, q) == bool(np.dot(q, q) < limit), q
         near += abs(float(np.dot(q, q)) - limit) < 1e-9
     assert near > 1000  # the fallback ran
