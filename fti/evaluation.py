@@ -124,12 +124,15 @@ BACKENDS = ("pool", "batched")
 
 
 def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool = False,
-             desc: str = "episodes", backend: str = "pool", batch_size: int = 1024) -> list[dict]:
+             desc: str = "episodes", backend: str = "pool", batch_size: int = 1024,
+             templates: dict | None = None) -> list[dict]:
     """Run (controller spec, scenario config, seed) jobs; one :func:`run_one` record per job, in job order.
 
     ``backend="pool"``: one episode after another, or a process pool with ``workers > 1``;
     ``"batched"``: up to ``batch_size`` episodes at once on the batched plant, its physics on
-    ``workers`` threads (:mod:`fti.batched_rollout`; episodes grouped by rates and length), the same records."""
+    ``workers`` threads (:mod:`fti.batched_rollout`; episodes grouped by rates and length), the same records;
+    ``templates``: controllers already resolved by spec (:func:`plan_jobs`'), which the batched backend
+    copies instead of reading their files again."""
     from tqdm import tqdm
 
     backend = choice("backend", backend, BACKENDS)
@@ -139,7 +142,7 @@ def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool
                bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.0f}/{total} episodes [{elapsed}<{remaining}]")
     records = []
     if backend == "batched":
-        records = _run_batched_on(jobs, batch_size, bar, workers)
+        records = _run_batched_on(jobs, batch_size, bar, workers, templates)
     elif workers > 1 and len(jobs) > 1:
         # spawn, not fork: a forked child of a process that has loaded torch (learned policies) can deadlock
         with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
@@ -158,8 +161,8 @@ class _Controllers:
     """Fresh controllers by spec, each spec resolved (its files read) once: a copy of an unused template
     (a learned policy's ``fresh()``, sharing its loaded model; else a deep copy)."""
 
-    def __init__(self):
-        self._templates: dict[str, object] = {}
+    def __init__(self, templates: dict | None = None):
+        self._templates: dict[str, object] = dict(templates or {})
 
     def new(self, spec: str):
         if spec not in self._templates:
@@ -178,10 +181,11 @@ class _Controllers:
 BATCHED_CPUS = "threads"
 
 
-def _run_batched_on(jobs: list[tuple[str, dict, int]], batch_size: int, bar, workers: int) -> list[dict]:
+def _run_batched_on(jobs: list[tuple[str, dict, int]], batch_size: int, bar, workers: int,
+                    templates: dict | None = None) -> list[dict]:
     """The batched backend on ``workers`` CPUs (:data:`BATCHED_CPUS`), records in job order."""
     if workers == 1 or len(jobs) < 2 or BATCHED_CPUS == "threads":
-        return _run_batched(jobs, batch_size, bar, workers)
+        return _run_batched(jobs, batch_size, bar, workers, templates)
     import sys
 
     # deal the jobs, in the order a batch sorts them (rates, length), to the processes: balanced parts
@@ -231,7 +235,8 @@ def _batched_part(jobs: list[tuple[str, dict, int]], batch_size: int) -> list[di
     return _run_batched(jobs, batch_size, tqdm(disable=True), 1)
 
 
-def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar, threads: int = 1) -> list[dict]:
+def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar, threads: int = 1,
+                 templates: dict | None = None) -> list[dict]:
     from fti.batched_rollout import run_episodes
 
     scenarios = _scenarios(jobs)
@@ -239,7 +244,7 @@ def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar, thread
     for i, sc in enumerate(scenarios):  # one batch steps at one rate; similar lengths idle least
         groups.setdefault((sc.control_hz, sc.physics_hz), []).append(i)
     records: list = [None] * len(jobs)
-    controllers = _Controllers()
+    controllers = _Controllers(templates)
     for idx in groups.values():
         idx.sort(key=lambda i: scenarios[i].n_control_steps)
         for start in range(0, len(idx), batch_size):
@@ -316,8 +321,9 @@ def summarize(episodes: list[dict], runs: list[str]) -> dict:
 
 
 def plan_jobs(controller_specs: str | list[str], suite: Suite, seeds: list[int] | None = None,
-              label: str | None = None) -> tuple[list[str], list[int], list, list]:
-    """(runs, seeds, plan, jobs) of an evaluation, checked: every run plays the whole plan, in job order."""
+              label: str | None = None) -> tuple[list[str], list[int], list, list, dict]:
+    """(runs, seeds, plan, jobs, templates) of an evaluation, checked: every run plays the whole plan, in job
+    order; ``templates`` holds each run's controller, resolved once to check its name or files."""
     runs = [controller_specs] if isinstance(controller_specs, str) else list(controller_specs)
     if not runs:
         raise ValueError("evaluate: no controller given")
@@ -325,13 +331,12 @@ def plan_jobs(controller_specs: str | list[str], suite: Suite, seeds: list[int] 
         raise ValueError("evaluate: a method of several runs needs a label")
     if len(set(runs)) != len(runs):
         raise ValueError(f"evaluate: a run is listed twice in {runs}")
-    for spec in runs:
-        resolve_controller(spec)  # fail fast on a bad name or policy file
+    templates = {spec: resolve_controller(spec) for spec in runs}  # fail fast on a bad name or policy file
     seeds = list(suite.seeds if seeds is None else seeds)
     plan = episode_plan(suite, seeds)
     configs = [sc.to_config() for sc, _ in plan]  # one per plan entry, shared by every run's job
     jobs = [(spec, cfg, seed) for spec in runs for cfg, (_, seed) in zip(configs, plan)]
-    return runs, seeds, plan, jobs
+    return runs, seeds, plan, jobs, templates
 
 
 def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] | None = None, workers: int = 1,
@@ -344,12 +349,12 @@ def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] |
     :func:`fti.sweep.merged_runner` to score shards run elsewhere; traces are ``None`` when a
     record has none.
     """
-    runs, seeds, plan, jobs = plan_jobs(controller_specs, suite, seeds, label)
+    runs, seeds, plan, jobs, templates = plan_jobs(controller_specs, suite, seeds, label)
     workers = max(1, min(workers, len(jobs)))  # a process per job at most (the rest would idle)
     t0 = time.perf_counter()
     name = label or runs[0]
     episodes = (runner or run_jobs)(jobs, workers=workers, progress=progress, desc=f"{name} on {suite.name}",
-                                    backend=backend)
+                                    backend=backend, templates=templates)
     return _results(name, runs, suite, seeds, plan, episodes, time.perf_counter() - t0, workers)
 
 
@@ -366,11 +371,12 @@ def evaluate_each(controller_specs: list[str], suite: Suite, seeds: list[int] | 
     jobs = [job for p in planned for job in p[3]]
     workers = max(1, min(workers, len(jobs)))
     t0 = time.perf_counter()
+    templates = {spec: c for p in planned for spec, c in p[4].items()}
     records = run_jobs(jobs, workers=workers, progress=progress, desc=f"{len(specs)} controllers on {suite.name}",
-                       backend=backend)
+                       backend=backend, templates=templates)
     wall_s = time.perf_counter() - t0
     out, start = [], 0
-    for spec, (runs, run_seeds, plan, own) in zip(specs, planned):
+    for spec, (runs, run_seeds, plan, own, _) in zip(specs, planned):
         res, traces = _results(spec, runs, suite, run_seeds, plan, records[start:start + len(own)], wall_s, workers)
         res["run_with"] = specs
         out.append((res, traces))

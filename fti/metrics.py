@@ -41,8 +41,11 @@ in the results JSON) and is counted as missing by the aggregates, never dropped.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
+from fti_env.motion import on_grid as motion_on_grid
 from fti_env.safety import SAFETY_FACTOR
 
 METRICS_VERSION = "2"
@@ -127,6 +130,14 @@ def f_d_steps(scenario) -> list[float]:
 def disturbances(scenario) -> list[float]:
     """Times (s) of the scenario's other events: k_e switches and the planned crossings of the wall's steps
     (the profile's ``disturbance_positions_m``, reached by the planned motion s_d(t) on the control grid)."""
+    try:
+        return list(_disturbances(scenario))  # once per scenario
+    except TypeError:  # a scenario with an unhashable part
+        return list(_disturbances.__wrapped__(scenario))
+
+
+@functools.lru_cache(maxsize=1024)
+def _disturbances(scenario) -> tuple[float, ...]:
     events = list(scenario.wall.stiffness.switch_times_s)
     positions = scenario.wall.profile.disturbance_positions_m()
     if positions:
@@ -136,11 +147,16 @@ def disturbances(scenario) -> list[float]:
             crossed = np.flatnonzero(s_d >= position)
             if crossed.size:
                 events.append(float(t[crossed[0]]))
-    return sorted(events)
+    return tuple(sorted(events))
 
 
 def trace_metrics(trace, scenario) -> dict:
     """:func:`episode_metrics` of a :class:`fti.rollout.Trace` of ``scenario``."""
-    s_d = np.array([scenario.motion(t)[0] for t in trace["t_s"]])
+    t = trace["t_s"]
+    n, period = len(t) - 1, scenario.control_period_s
+    if n <= scenario.n_control_steps and np.array_equal(t, np.arange(n + 1) * period):  # the env's t_k = k T
+        s_d = np.array(motion_on_grid(scenario.motion, period, scenario.n_control_steps)[0][: n + 1])
+    else:
+        s_d = np.array([scenario.motion(tk)[0] for tk in t])
     return episode_metrics(trace["t_s"], trace["f_true_n"], trace["f_d_n"], trace["s_m"], s_d,
                            f_d_steps(scenario), disturbances(scenario), trace.termination_reason)

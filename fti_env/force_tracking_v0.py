@@ -82,7 +82,6 @@ running env continues identically.
 from __future__ import annotations
 
 import copy
-import functools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -97,6 +96,7 @@ from fti_env import observation as obs_layout
 from fti_env import sample_kernel
 from fti_env.arm import N_JOINTS, InnerLoop, InnerLoopGains, load_model, solve_start_pose
 from fti_env.force_sensor import ForceSensor, lowpass_alpha
+from fti_env.motion import on_grid as motion_on_grid
 from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
 from fti_env.scenario_family import ScenarioFamily
@@ -126,13 +126,6 @@ def _speed2_below_limit(s: float, qvel: np.ndarray) -> bool:
 
 
 _SPEED2_LIMIT = MAX_JOINT_SPEED_RAD_S**2
-
-
-@functools.lru_cache(maxsize=16)
-def _motion_table(motion, period_s: float, n_steps: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
-    """s(t_k) and ds/dt(t_k) at t_k = k period_s, k = 0..n_steps: the motion is the same every episode."""
-    sv = [motion(k * period_s)[:2] for k in range(n_steps + 1)]
-    return tuple(s for s, _ in sv), tuple(v for _, v in sv)
 
 
 @dataclass(slots=True)
@@ -278,7 +271,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._no_contact_s = 0.0
         self._episode_end = None
         self._t_tol = 0.5 / sc.physics_hz
-        self._motion_s, self._motion_v = _motion_table(sc.motion, sc.control_period_s, sc.n_control_steps)
+        self._motion_s, self._motion_v = motion_on_grid(sc.motion, sc.control_period_s, sc.n_control_steps)
         # the scenario's derived numbers, read every step
         self._period_s, self._n_steps, self._substeps = sc.control_period_s, sc.n_control_steps, sc.substeps
         self._z_start_m, self._x_d_m, self._f_d = sc.motion.z_start_m, sc.x_d_m, sc.force

@@ -7,6 +7,7 @@ after. ``s(t)`` is the distance travelled, the argument of the wall profile.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -61,3 +62,11 @@ class Motion:
 
     def to_config(self) -> dict:
         return {"length_m": self.length_m, "start_s": self.start_s, "end_s": self.end_s, "z_start_m": self.z_start_m}
+
+
+@functools.lru_cache(maxsize=256)
+def on_grid(motion: Motion, period_s: float, n_steps: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """s(t_k) and ds/dt(t_k) at t_k = k period_s, k = 0 .. n_steps (``motion(k * period_s)``, computed once per
+    motion and grid): what the env reads at every control step and the metrics compare with."""
+    sv = [motion(k * period_s)[:2] for k in range(n_steps + 1)]
+    return tuple(s for s, _ in sv), tuple(v for _, v in sv)

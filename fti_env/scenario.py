@@ -29,6 +29,7 @@ enough to follow, ...); :meth:`Scenario.from_config` checks it.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -93,9 +94,10 @@ class Scenario:
     def f_d_rms_n(self) -> float:
         """RMS(f_d) (N) over the whole episode on the control grid t_k = k / control_hz, k = 0 .. n_control_steps:
         the score's fixed normaliser (:func:`fti.score.reference_rms_n`)."""
-        t = np.arange(self.n_control_steps + 1) / self.control_hz
-        f_d = np.array([self.force(float(tk)) for tk in t])
-        return float(np.sqrt(np.mean(f_d**2)))
+        try:
+            return _f_d_rms_n(self)  # once per scenario (a suite's scenario is scored once per controller and seed)
+        except TypeError:  # a scenario with an unhashable part
+            return _f_d_rms_n.__wrapped__(self)
 
     @classmethod
     def from_config(cls, cfg: Any, source: str = "scenario") -> "Scenario":
@@ -170,3 +172,11 @@ class Scenario:
             "physics_hz": self.physics_hz, "sensor": self.sensor.to_config(),
             "safety_force_n": self.safety_force_n, "contact_loss_limit_s": self.contact_loss_limit_s,
         }
+
+
+@functools.lru_cache(maxsize=1024)
+def _f_d_rms_n(sc: Scenario) -> float:
+    """:meth:`Scenario.f_d_rms_n`."""
+    t = np.arange(sc.n_control_steps + 1) / sc.control_hz
+    f_d = np.array([sc.force(float(tk)) for tk in t])
+    return float(np.sqrt(np.mean(f_d**2)))

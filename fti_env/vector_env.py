@@ -50,6 +50,7 @@ from fti_env.force_sensor import ForceSensor
 from fti_env import force_tracking_v1 as v1
 from fti_env.force_tracking_v0 import MAX_JOINT_SPEED_RAD_S
 from fti_env.mj_batched import object_velocity
+from fti_env.motion import on_grid as motion_on_grid
 from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
 from fti_env.scenario_family import ScenarioFamily
@@ -172,8 +173,8 @@ class ForceTrackingVectorEnv(VectorEnv):
         n = sc.n_control_steps
         key = (sc.motion, self.period_s, n)
         if key not in self._motion_cache:
-            sv = [sc.motion(k * self.period_s)[:2] for k in range(n + 1)]
-            self._motion_cache[key] = (np.array([s for s, _ in sv]), np.array([v for _, v in sv]))
+            s, v = motion_on_grid(sc.motion, self.period_s, n)
+            self._motion_cache[key] = (np.array(s), np.array(v))
         return self._motion_cache[key]
 
     def _cached(self, key: tuple, compute):
