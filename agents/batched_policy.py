@@ -65,27 +65,28 @@ def _plain_forward(policy):
         extractor, body, head = actor.features_extractor, actor.latent_pi, actor.mu
     else:
         return None
-    if type(extractor) is not FlattenExtractor or type(body) is not nn.Sequential:
-        return None
+    if type(extractor) is not FlattenExtractor or (extractor.flatten.start_dim, extractor.flatten.end_dim) != (1, -1) \
+            or type(body) is not nn.Sequential:
+        return None  # (a Flatten(1, -1) of a (1, d) row is the row itself)
     steps = []
     for m in [*body, *(head if type(head) is nn.Sequential else [head])]:  # SAC's mu: Linear (+ Hardtanh clip)
         if type(m) is nn.Linear:
-            steps.append((F.linear, m.weight, m.bias))
+            steps.append((F.linear, (m.weight, m.bias)))
         elif type(m) is nn.Tanh:
-            steps.append((torch.tanh,))
+            steps.append((torch.tanh, ()))
         elif type(m) is nn.ReLU and not m.inplace:
-            steps.append((F.relu,))
+            steps.append((F.relu, ()))
         elif type(m) is nn.Hardtanh and not m.inplace:
-            steps.append((F.hardtanh, m.min_val, m.max_val))
+            steps.append((F.hardtanh, (m.min_val, m.max_val)))
         else:
             return None
-    flatten = extractor.flatten
+    if squash:
+        steps.append((torch.tanh, ()))
 
-    def forward(obs):
-        x = flatten(obs.float())  # preprocess_obs of a Box is obs.float(); FlattenExtractor
-        for fn, *args in steps:
+    def forward(x):
+        for fn, args in steps:
             x = fn(x, *args)
-        return torch.tanh(x) if squash else x
+        return x
 
     return forward
 
@@ -93,10 +94,11 @@ def _plain_forward(policy):
 class RowPredictor:
     """``model.predict(row, deterministic=True)`` for each row of a batch, one row at a time, the same numbers
     without SB3's per-call work: the training mode is set once (``predict`` sets it on every call, walking
-    the modules), no checks or copies per row, one ``torch.no_grad`` per batch, and for PPO's and SAC's MLP
-    policies the layers' functions without the action distribution (:func:`_plain_forward`; else the
-    policy's own ``_predict``). The post-processing (``unscale_action`` of a squashed policy, else the clip to
-    the action space) is elementwise and runs once over the rows."""
+    the modules), no checks or copies per row, one tensor, ``torch.no_grad`` and ``float()`` (elementwise) per
+    batch, and for PPO's and SAC's MLP policies the layers' functions without the action distribution
+    (:func:`_plain_forward`; else the policy's own ``_predict``) on each 1-row slice. The post-processing
+    (``unscale_action`` of a squashed policy, else the clip to the action space) is elementwise and runs once
+    over the rows."""
 
     def __init__(self, model, plain: bool = True):
         import torch
@@ -116,11 +118,13 @@ class RowPredictor:
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         """Actions (rows, *action shape) of observation rows ``obs`` (each row as ``predict`` gets it)."""
         torch, forward, shape = self._torch, self._forward, self.shape
-        rows = [None] * len(obs)
+        if not len(obs):
+            return np.empty((0, *shape), np.float32)
         with torch.no_grad():
-            for i in range(len(obs)):
-                rows[i] = forward(torch.as_tensor(obs[i:i + 1])).numpy()
-        actions = np.concatenate(rows).reshape((-1, *shape)) if rows else np.empty((0, *shape), np.float32)
+            x = torch.as_tensor(obs)
+            if self.plain:
+                x = x.float()  # preprocess_obs of a Box observation
+            actions = torch.cat([forward(row) for row in x.split(1)]).numpy().reshape((-1, *shape))
         p = self.policy
         if p.squash_output:
             return p.unscale_action(actions)
