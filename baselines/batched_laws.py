@@ -3,22 +3,36 @@
 The decision vector env (:mod:`agents.decision_vector_env`) and the batched
 evaluation (:mod:`fti.batched_rollout`) run one law per sub-env at every control
 step; a Python object per sub-env costs more than the batched plant's step.
-:class:`BatchedLeeBuss` (:class:`baselines.lee_buss.LeeBuss`) and
-:class:`BatchedSerajiColbaugh` (:class:`baselines.seraji_colbaugh.SerajiColbaugh`)
-hold each law's state as arrays over the sub-envs and do the scalar law's
-arithmetic elementwise, in the scalar code's order, so each row gets the same
-IEEE doubles (``tests/test_decision_vector_env.py`` checks them against the
-scalar laws). Gains, filter coefficients and the reset state come from a scalar
-controller object (its ``set_gains``/``reset``), not recomputed here. Where the
-scalar code uses Python's ``min``/``max`` (NaN and ties resolve by argument
-order, not as ``np.minimum``) :func:`py_min`/:func:`py_max` follow it; small
-matrix products use the same numpy (BLAS) kernels, stacked.
+Every classical law has a batched form here: :class:`BatchedLeeBuss`
+(:class:`baselines.lee_buss.LeeBuss`), :class:`BatchedSerajiColbaugh`
+(:class:`baselines.seraji_colbaugh.SerajiColbaugh`), :class:`BatchedPureImpedance`
+(:class:`baselines.pure_impedance.PureImpedance`), :class:`BatchedAdmittancePI`
+(:class:`baselines.admittance_pi.AdmittancePI`), :class:`BatchedJungHsiaBonitz`
+(:class:`baselines.jung_hsia_bonitz.JungHsiaBonitz`) and
+:class:`BatchedDuanVariableDamping` (:class:`baselines.duan_variable_damping.DuanVariableDamping`),
+ZOH filters only. Each holds its law's state as arrays over the sub-envs and does
+the scalar law's arithmetic elementwise, in the scalar code's order, so each row
+gets the same IEEE doubles (``tests/test_batched_laws.py`` and
+``tests/test_decision_vector_env.py`` check them against the scalar laws), but
+for the sign of a NaN (when both operands of ``+`` or ``*`` are NaN, CPython's
+floats keep the second's, numpy's arrays the first's). Gains, filter
+coefficients (the scalar :class:`baselines.impedance_filter.ImpedanceFilter`'s
+``phi``/``gamma``: scipy's ``expm`` where k != 0) and the reset state come from a
+scalar controller object (its ``set_gains``/``reset``), once per gain set and
+period, not recomputed here. Branches of the scalar code are kept row by row
+(the first step's start at the tool, :func:`damped_steps`' three cases). Where
+the scalar code uses Python's ``min``/``max`` (NaN and ties resolve by argument
+order, not as ``np.minimum``) :func:`py_min`/:func:`py_max` follow it; where it
+uses ``math.expm1``, :func:`expm1` calls it per element (``np.expm1`` may differ
+in the last bit); ``math.copysign`` is ``np.copysign`` (both copy a sign bit, an
+exact operation); small matrix products use the same numpy (BLAS) kernels,
+stacked.
 
 Methods take ``ids`` (the sub-envs, an index array) and the rows of those
 sub-envs: ``reset(ids, dt_s, x_dc_scale_m)``, ``act(ids, obs) -> float32 actions``
 (sets ``x_dc[ids]``), ``trace(ids) -> {key: array}`` (the scalar ``trace()``'s
-keys). :func:`batched_law` gives the batched form of a law or None (the caller
-then keeps one scalar law per sub-env).
+keys). :func:`batched_law` gives the batched form of a law or None (a non-ZOH
+filter: the caller then keeps one scalar law per sub-env).
 """
 
 from __future__ import annotations
@@ -27,9 +41,13 @@ import math
 
 import numpy as np
 
+from baselines.admittance_pi import AdmittancePI
 from baselines.controller import Controller
+from baselines.duan_variable_damping import DuanVariableDamping
 from baselines.impedance_filter import ImpedanceFilter
+from baselines.jung_hsia_bonitz import JungHsiaBonitz
 from baselines.lee_buss import K_GUARD_M, LeeBuss, LeeBussGains
+from baselines.pure_impedance import PureImpedance
 from baselines.seraji_colbaugh import SerajiColbaugh
 from fti_env.observation import IDX
 
@@ -224,11 +242,212 @@ class BatchedSerajiColbaugh:
                 "x_r_m": self.x_r[ids], "e_m": self.fx[ids]}
 
 
+def expm1(x: np.ndarray) -> np.ndarray:
+    """Python's ``math.expm1`` elementwise (libm's; ``np.expm1`` may differ in the last bit)."""
+    return np.fromiter(map(math.expm1, x.tolist()), np.float64, len(x))
+
+
+def zoh_step(phi: np.ndarray, gamma: np.ndarray, x: np.ndarray, v: np.ndarray, w: np.ndarray):
+    """:meth:`baselines.impedance_filter.ImpedanceFilter.step` (ZOH) of every row: the new (x, v)."""
+    return (phi[0, 0] * x + phi[0, 1] * v + gamma[0] * w,
+            phi[1, 0] * x + phi[1, 1] * v + gamma[1] * w)
+
+
+def damped_steps(x: np.ndarray, v: np.ndarray, w: np.ndarray, m_kg: float, b_n_s_per_m: np.ndarray,
+                 dt_s: float):
+    """:func:`baselines.impedance_filter.damped_step` of every row (its three branches row by row): the new
+    (x, v)."""
+    a = b_n_s_per_m / m_kg
+    small = np.abs(a * dt_s) < 1e-9
+    big = ~small & (-a * dt_s > 700.0)
+    x_new, v_new = np.empty(len(x)), np.empty(len(x))
+    if small.any():
+        xs, vs, ws = x[small], v[small], w[small]
+        x_new[small] = xs + vs * dt_s + ws * dt_s * dt_s / (2.0 * m_kg)
+        v_new[small] = vs + ws * dt_s / m_kg
+    if big.any():  # copysign(inf, v or w): Python's ``or`` takes w where v is 0.0 or -0.0 (NaN is true)
+        vb = v[big]
+        x_new[big] = v_new[big] = np.copysign(math.inf, np.where(vb == 0.0, w[big], vb))
+    rest = ~(small | big)
+    if rest.any():
+        xr, vr, wr, ar, br = x[rest], v[rest], w[rest], a[rest], b_n_s_per_m[rest]
+        q = -expm1(-ar * dt_s)
+        x_new[rest] = xr + vr * q / ar + wr * (dt_s - q / ar) / br
+        v_new[rest] = vr * (1.0 - q) + wr * q / br
+    return x_new, v_new
+
+
+class _FilterLaw:
+    """State shared by the laws built on one :class:`baselines.impedance_filter.ImpedanceFilter`: its (x, v) per
+    sub-env, started at the tool on each episode's first step (``Controller._start_filter_at_tool``), and the
+    ZOH coefficients of the scalar law's own filter (a template controller reset with the period)."""
+
+    def __init__(self, num_envs: int, controller: Controller):
+        n = num_envs
+        self.gains = controller.gains
+        self._template = type(controller)(controller.gains)
+        self.dt_s, self.x_dc_scale_m = math.nan, 0.2
+        self.fx, self.fv, self.x_dc = np.zeros(n), np.zeros(n), np.zeros(n)
+        self.started = np.zeros(n, bool)
+
+    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:
+        """:meth:`Controller.reset` of the sub-envs ``ids``."""
+        t = self._template
+        if float(dt_s) != self.dt_s:
+            t.reset(dt_s, x_dc_scale_m)
+            self.phi, self.gamma = t.filter.phi, t.filter.gamma
+        self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
+        self.fx[ids] = self.fv[ids] = self.x_dc[ids] = 0.0
+        self.started[ids] = False
+
+    def _start(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """``_start_filter_at_tool`` of each row; the rows (a mask) for which this was the first step."""
+        first = ~self.started[ids]
+        if first.any():
+            j = ids[first]
+            self.fx[j] = _obs64(obs[first], _XD) - _obs64(obs[first], _X)
+            self.fv[j] = 0.0
+            self.started[j] = True
+        return first
+
+    def trace(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        return {"x_dc_m": self.x_dc[ids]}
+
+
+class BatchedPureImpedance(_FilterLaw):
+    """:class:`baselines.pure_impedance.PureImpedance` over ``num_envs`` sub-envs, one gain set (its filter's
+    ``phi``/``gamma``: scipy's ``expm``, as the scalar filter's)."""
+
+    def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """:meth:`PureImpedance.compute_x_dc` (sets ``x_dc``); returns :meth:`Controller.act`'s action."""
+        self._start(ids, obs)
+        with np.errstate(all="ignore"):
+            x, v = zoh_step(self.phi, self.gamma, self.fx[ids], self.fv[ids], _obs64(obs, _F))
+        self.fx[ids], self.fv[ids], self.x_dc[ids] = x, v, x
+        return unit_action(x, self.x_dc_scale_m)
+
+
+class BatchedJungHsiaBonitz(_FilterLaw):
+    """:class:`baselines.jung_hsia_bonitz.JungHsiaBonitz` (ZOH filter) over ``num_envs`` sub-envs, one gain
+    set."""
+
+    def __init__(self, num_envs: int, controller: Controller):
+        super().__init__(num_envs, controller)
+        self.phi_m_per_s, self.e_f_prev = np.zeros(num_envs), np.zeros(num_envs)
+
+    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:
+        super().reset(ids, dt_s, x_dc_scale_m)
+        self.phi_m_per_s[ids] = self.e_f_prev[ids] = 0.0
+
+    def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """:meth:`JungHsiaBonitz.compute_x_dc` (sets ``x_dc``); returns :meth:`Controller.act`'s action."""
+        g = self.gains
+        e_f = _obs64(obs, _E)
+        later = ~self._start(ids, obs)
+        phi = self.phi_m_per_s[ids]
+        with np.errstate(all="ignore"):
+            if later.any():
+                phi[later] = phi[later] + g.eta * self.e_f_prev[ids[later]] / g.b_n_s_per_m
+                self.phi_m_per_s[ids] = phi
+            x, v = zoh_step(self.phi, self.gamma, self.fx[ids], self.fv[ids], -e_f - g.b_n_s_per_m * phi)
+        self.e_f_prev[ids] = e_f
+        self.fx[ids], self.fv[ids], self.x_dc[ids] = x, v, x
+        return unit_action(x, self.x_dc_scale_m)
+
+    def trace(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        """:meth:`JungHsiaBonitz.trace`."""
+        return {"x_dc_m": self.x_dc[ids], "phi_m_per_s": self.phi_m_per_s[ids], "x_dc_rate_m_per_s": self.fv[ids]}
+
+
+class BatchedDuanVariableDamping(_FilterLaw):
+    """:class:`baselines.duan_variable_damping.DuanVariableDamping` (ZOH) over ``num_envs`` sub-envs, one gain
+    set: each period the filter with its held damping b_t goes through :func:`damped_steps`. The scalar
+    ``math.copysign`` is ``np.copysign`` (both copy the sign bit, an exact operation, NaN's included)."""
+
+    def __init__(self, num_envs: int, controller: Controller):
+        super().__init__(num_envs, controller)
+        self.phi_m_per_s, self.e_f_prev = np.zeros(num_envs), np.zeros(num_envs)
+        self.b_t = np.zeros(num_envs)
+
+    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:
+        super().reset(ids, dt_s, x_dc_scale_m)
+        self.phi_m_per_s[ids] = self.e_f_prev[ids] = 0.0
+        self.b_t[ids] = self.gains.b_n_s_per_m
+
+    def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """:meth:`DuanVariableDamping.compute_x_dc` (sets ``x_dc``); returns :meth:`Controller.act`'s action."""
+        g = self.gains
+        e_f = _obs64(obs, _E)
+        later = ~self._start(ids, obs)
+        phi = self.phi_m_per_s[ids]
+        x, v = self.fx[ids], self.fv[ids]
+        with np.errstate(all="ignore"):  # a diverging filter overflows, as the scalar one does
+            if later.any():
+                phi[later] = phi[later] + g.sigma * self.e_f_prev[ids[later]] / g.b_n_s_per_m
+                self.phi_m_per_s[ids] = phi
+            b_t = g.b_n_s_per_m + g.b_n_s_per_m * phi / (v + np.copysign(g.eps_m_per_s, v))
+            x, v = damped_steps(x, v, -e_f, g.m_kg, b_t, self.dt_s)
+        self.e_f_prev[ids] = e_f
+        self.b_t[ids] = b_t
+        self.fx[ids], self.fv[ids], self.x_dc[ids] = x, v, x
+        return unit_action(x, self.x_dc_scale_m)
+
+    def trace(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        """:meth:`DuanVariableDamping.trace`."""
+        return {"x_dc_m": self.x_dc[ids], "phi_m_per_s": self.phi_m_per_s[ids], "b_t_n_s_per_m": self.b_t[ids]}
+
+
+class BatchedAdmittancePI:
+    """:class:`baselines.admittance_pi.AdmittancePI` over ``num_envs`` sub-envs, one gain set."""
+
+    def __init__(self, num_envs: int, gains):
+        n = num_envs
+        self.gains = gains
+        self.dt_s, self.x_dc_scale_m = math.nan, 0.2
+        self.x_c0, self.x_c = np.full(n, math.nan), np.full(n, math.nan)
+        self.integral, self.x_dc = np.zeros(n), np.zeros(n)
+
+    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:
+        """:meth:`Controller.reset` of the sub-envs ``ids``."""
+        self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
+        self.x_c0[ids] = self.x_c[ids] = math.nan
+        self.integral[ids] = self.x_dc[ids] = 0.0
+
+    def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """:meth:`AdmittancePI.compute_x_dc` (sets ``x_dc``); returns :meth:`Controller.act`'s action."""
+        g = self.gains
+        first = np.isnan(self.x_c0[ids])
+        if first.any():
+            self.x_c0[ids[first]] = _obs64(obs[first], _X)
+        e_f = _obs64(obs, _E)
+        with np.errstate(all="ignore"):
+            integral = self.integral[ids] + self.dt_s * e_f
+            x_c = self.x_c0[ids] + g.k_p_m_per_n * e_f + g.k_i_m_per_n_s * integral
+            x_dc = _obs64(obs, _XD) - x_c
+        self.integral[ids], self.x_c[ids], self.x_dc[ids] = integral, x_c, x_dc
+        return unit_action(x_dc, self.x_dc_scale_m)
+
+    def trace(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        """:meth:`AdmittancePI.trace`."""
+        return {"x_dc_m": self.x_dc[ids], "x_c_m": self.x_c[ids], "integral_e_f_n_s": self.integral[ids]}
+
+
 def batched_law(controller: Controller, num_envs: int):
-    """The batched form of a law with its gains (``BatchedLeeBuss``, ``BatchedSerajiColbaugh``), or None where
-    there is none (another law, or a non-ZOH filter): the caller then runs one scalar law per sub-env."""
-    if type(controller) is LeeBuss and controller.gains.discretization == "zoh":
-        return BatchedLeeBuss(num_envs, controller.gains)
-    if type(controller) is SerajiColbaugh and controller.gains.discretization == "zoh":
-        return BatchedSerajiColbaugh(num_envs, controller.gains)
+    """The batched form of a law with its gains (``BatchedLeeBuss``, ``BatchedSerajiColbaugh``,
+    ``BatchedPureImpedance``, ``BatchedAdmittancePI``, ``BatchedJungHsiaBonitz``,
+    ``BatchedDuanVariableDamping``), or None where there is none (another law, or a non-ZOH filter): the caller
+    then runs one scalar law per sub-env."""
+    law, g = type(controller), controller.gains
+    if law is LeeBuss and g.discretization == "zoh":
+        return BatchedLeeBuss(num_envs, g)
+    if law is SerajiColbaugh and g.discretization == "zoh":
+        return BatchedSerajiColbaugh(num_envs, g)
+    if law is PureImpedance:  # its filter is always ZOH
+        return BatchedPureImpedance(num_envs, controller)
+    if law is AdmittancePI:  # no filter
+        return BatchedAdmittancePI(num_envs, g)
+    if law is JungHsiaBonitz and g.discretization == "zoh":
+        return BatchedJungHsiaBonitz(num_envs, controller)
+    if law is DuanVariableDamping and g.discretization == "zoh":
+        return BatchedDuanVariableDamping(num_envs, controller)
     return None
