@@ -67,13 +67,15 @@ def _observations(rng, n: int, special: bool) -> np.ndarray:
     o[:, IDX["e_f_n"]][rng.random(n) < 0.05] = -0.0
     if special:
         o[rng.random((n, SIZE)) < 0.01] = rng.choice([np.nan, np.inf, -np.inf])
+        o[:, IDX["x_m"]][rng.random(n) < 0.3] = np.nan  # on an episode's first step too (admittance_pi's x_c0)
     return o.astype(np.float32)
 
 
-def _drive(controller, n: int, steps: int, rng, obs_at=None, special_every: int = 0):
+def _drive(controller, n: int, steps: int, rng, obs_at=None, special: bool = False):
     """Run the batched law of ``controller`` and n scalar copies on the same observations, as the batched eval
     does: a random subset of the rows acts at each step (the others idle), and some rows start a new episode
-    (``reset``) now and then. Asserts the actions and every trace value equal, bit for bit."""
+    (``reset``) now and then; with ``special``, NaN and inf now and then, on such a first step among others.
+    Asserts the actions and every trace value equal, bit for bit."""
     law = batched_law(controller, n)
     assert law is not None
     cls, gains = type(controller), controller.gains
@@ -89,8 +91,8 @@ def _drive(controller, n: int, steps: int, rng, obs_at=None, special_every: int 
                 scalars[i].reset(DT_S, SCALE_M)
             law.reset(again, DT_S, SCALE_M)
         ids = np.arange(n) if t < 2 else np.flatnonzero(rng.random(n) < 0.8)
-        special = bool(special_every) and t % special_every == special_every - 1
-        obs = _observations(rng, n, special) if obs_at is None else obs_at(t, rng)
+        odd = special and (t % 61 == 60 or t % 97 == 96)
+        obs = _observations(rng, n, odd) if obs_at is None else obs_at(t, rng)
         got = law.act(ids, obs[ids])
         traces = law.trace(ids)
         want = np.concatenate([scalars[i].act(obs[i]) for i in ids]) if len(ids) else np.zeros(0, np.float32)
@@ -107,16 +109,17 @@ def _drive(controller, n: int, steps: int, rng, obs_at=None, special_every: int 
 @pytest.mark.parametrize(("cls", "gains"), _cases())
 def test_batched_law_equals_the_scalar_law(cls, gains):
     rng = np.random.default_rng(zlib.crc32(repr(gains).encode()))
-    _drive(cls(gains), n=12, steps=300, rng=rng, special_every=97)
+    _drive(cls(gains), n=12, steps=300, rng=rng, special=True)
 
 
 def test_damped_steps_is_damped_step_row_by_row():
     """Every branch of damped_step (|aT| < 1e-9, -aT > 700 with v nonzero or +-0 (then w's sign), the exp
     form), NaN and inf, on each row."""
     rng = np.random.default_rng(3)
-    m = 0.5
-    b_values = [0.0, -0.0, 1e-10, -2e-10, 2.4e-7, -2.4e-7, -175000.01, -175001.0, -1e9, -np.inf, np.inf, np.nan,
-                400.0, -400.0, 1e-3, 3e4, -3e4, 1e12]
+    m = 0.37
+    # |b / m T| < 1e-9 below |b| = 1.85e-7; -b / m T > 700 below b = -129500
+    b_values = [0.0, -0.0, 1e-10, -2e-10, 1.8e-7, -1.8e-7, 1.9e-7, -1.9e-7, -129499.0, -129501.0, -1e9, -np.inf,
+                np.inf, np.nan, 400.0, -400.0, 1e-3, 3e4, -3e4, 1e12]
     v_values = [0.0, -0.0, 1e-3, -2e-2, 5.0, np.nan, np.inf, -np.inf, 1e-300]
     w_values = [0.0, -0.0, 3.0, -7.5, np.nan, np.inf]
     grid = np.array([(x, v, w, b) for b in b_values for v in v_values for w in w_values
@@ -171,7 +174,7 @@ def test_duan_branches(monkeypatch):
 
     monkeypatch.setattr(duan_module, "damped_step", counting)
     rng = np.random.default_rng(11)
-    m, b, sigma = 1.0, 100.0, 0.4
+    m, b, sigma = 1.3, 100.0, 0.4
     gains = DuanVariableDampingGains(m, b, sigma, _eps_for_zero_damping(m, b, sigma))
     n = 8
 
