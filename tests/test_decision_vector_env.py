@@ -70,6 +70,7 @@ def test_batched_laws_equal_the_scalar_laws(spec):
     """baselines.batched_laws on the observations of N single envs each run by its scalar law: the same actions and
     trace values at every control step (the scalar law is the reference; sub-envs end at different steps)."""
     from baselines.batched_laws import batched_law
+    from baselines.jung_hsia_bonitz import JungHsiaBonitz, JungHsiaBonitzGains
     from baselines.registry import make_controller
 
     n = 4
@@ -97,7 +98,7 @@ def test_batched_laws_equal_the_scalar_laws(spec):
             o, _, term, trunc, _ = envs[i].step(np.clip(want + rng.normal(0.0, 0.002), -1, 1).astype(np.float32))
             obs[i] = o
             live[i] = not (term or trunc)
-    assert batched_law(make_controller("admittance_pi:tuned"), n) is None
+    assert batched_law(JungHsiaBonitz(JungHsiaBonitzGains(discretization="euler")), n) is None
 
 
 def test_physics_threads_change_nothing():
