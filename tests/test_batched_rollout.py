@@ -87,7 +87,7 @@ def test_several_controllers_in_one_batch_give_each_its_own_results(tmp_path):
         path = tmp_path / f"{name}.yaml"
         path.write_text(yaml.safe_dump(sc.to_config()))
         paths.append(str(path))
-    specs = ["lee_buss:tuned", "admittance_pi:tuned", "seraji_colbaugh:tuned"]
+    specs = ["lee_buss:tuned", "admittance_pi:tuned", "seraji_colbaugh:tuned", "policy:ppo"]  # a policy: batched
     scen = ["--scenario", *paths, "--seeds", "0", "1", "--quiet"]
     assert main(["eval", *specs, *scen, "--backend", "batched", "--out-dir", str(tmp_path / "batched")]) == 0
     for spec in specs:
