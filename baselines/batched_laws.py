@@ -432,22 +432,25 @@ class BatchedAdmittancePI:
         return {"x_dc_m": self.x_dc[ids], "x_c_m": self.x_c[ids], "integral_e_f_n_s": self.integral[ids]}
 
 
-def batched_law(controller: Controller, num_envs: int):
+def batched_law(controller, num_envs: int):
     """The batched form of a law with its gains (``BatchedLeeBuss``, ``BatchedSerajiColbaugh``,
     ``BatchedPureImpedance``, ``BatchedAdmittancePI``, ``BatchedJungHsiaBonitz``,
-    ``BatchedDuanVariableDamping``), or None where there is none (another law, or a non-ZOH filter): the caller
-    then runs one scalar law per sub-env."""
-    law, g = type(controller), controller.gains
-    if law is LeeBuss and g.discretization == "zoh":
-        return BatchedLeeBuss(num_envs, g)
-    if law is SerajiColbaugh and g.discretization == "zoh":
-        return BatchedSerajiColbaugh(num_envs, g)
+    ``BatchedDuanVariableDamping``), or None where there is none (any other controller, a learned policy, or a
+    non-ZOH filter): the caller then runs one scalar law per sub-env."""
+    law = type(controller)
     if law is PureImpedance:  # its filter is always ZOH
         return BatchedPureImpedance(num_envs, controller)
     if law is AdmittancePI:  # no filter
-        return BatchedAdmittancePI(num_envs, g)
-    if law is JungHsiaBonitz and g.discretization == "zoh":
+        return BatchedAdmittancePI(num_envs, controller.gains)
+    if law not in (LeeBuss, SerajiColbaugh, JungHsiaBonitz, DuanVariableDamping):
+        return None
+    g = controller.gains
+    if g.discretization != "zoh":
+        return None
+    if law is LeeBuss:
+        return BatchedLeeBuss(num_envs, g)
+    if law is SerajiColbaugh:
+        return BatchedSerajiColbaugh(num_envs, g)
+    if law is JungHsiaBonitz:
         return BatchedJungHsiaBonitz(num_envs, controller)
-    if law is DuanVariableDamping and g.discretization == "zoh":
-        return BatchedDuanVariableDamping(num_envs, controller)
-    return None
+    return BatchedDuanVariableDamping(num_envs, controller)

@@ -192,12 +192,18 @@ def test_duan_branches(monkeypatch):
     assert counts["v+"] > 0 and counts["v-"] > 0
 
 
-def test_no_batched_form_for_euler():
+def test_no_batched_form_for_euler_or_other_controllers():
     for c in (JungHsiaBonitz(JungHsiaBonitzGains(discretization="euler")),
               DuanVariableDamping(DuanVariableDampingGains(discretization="euler"))):
         assert batched_law(c, 3) is None
     for c in (PureImpedance(PureImpedanceGains()), AdmittancePI(AdmittancePIGains())):
         assert batched_law(c, 3) is not None
+
+    class Custom:  # no gains (e.g. a learned policy): no batched form
+        def act(self, obs):
+            return np.zeros(1, np.float32)
+
+    assert batched_law(Custom(), 3) is None
 
 
 def _short_dev(i: int, duration_s: float) -> Scenario:
