@@ -242,6 +242,55 @@ def measure_training(config, algo: str = "ppo", n_envs=None, decisions: int = 40
             "cpu_count": os.cpu_count(), "load_average_1min": os.getloadavg()[0], "runs": rates, "cpu_runs": cpu_rates}
 
 
+#: the leaderboard's controllers of one suite (the Makefile's BASELINES and POLICIES)
+LEADERBOARD_CONTROLLERS = ("pure_impedance:paper", "lee_buss:paper", "lee_buss:paper_sampled", "lee_buss:tuned",
+                           "admittance_pi:tuned", "seraji_colbaugh:tuned", "jung_hsia_bonitz:tuned",
+                           "duan_variable_damping:tuned", "policy:ppo", "policy:sac")
+
+
+def measure_eval(suite: str = "dev", controllers=LEADERBOARD_CONTROLLERS, rounds: int = 1, workers: int = 2) -> dict:
+    """``make leaderboard``'s evaluations of one suite, whole processes, wall seconds: the old path (one
+    ``fti eval C --backend pool --workers W`` per controller, as the Makefile ran them before the batched
+    plant) against the batched one (one ``fti eval C1 C2 ... --backend batched --out-dir D``), interleaved
+    ``rounds`` times; each round's ratio, and whether every controller's episodes (scores and metrics) are
+    equal between the two."""
+    import json
+    import subprocess
+    import sys
+    import tempfile
+    from pathlib import Path
+
+    rounds, workers = as_int("rounds", rounds, low=1), as_int("workers", workers, low=1)
+    controllers = list(controllers)
+    fti = [sys.executable, "-m", "fti.cli", "eval"]
+    pool_s, batched_s, equal = [], [], True
+    for _ in range(rounds):
+        with tempfile.TemporaryDirectory() as tmp:
+            pool_dir, batched_dir = Path(tmp, "pool"), Path(tmp, "batched")
+            pool_dir.mkdir()
+            t0 = time.perf_counter()
+            for c in controllers:
+                subprocess.run([*fti, c, "--suite", suite, "--backend", "pool", "--workers", str(workers), "--quiet",
+                                "--out", str(pool_dir / f"{c.replace(':', '-')}.json")], check=True,
+                               stdout=subprocess.DEVNULL)
+            t1 = time.perf_counter()
+            subprocess.run([*fti, *controllers, "--suite", suite, "--backend", "batched", "--workers", str(workers),
+                            "--quiet", "--out-dir", str(batched_dir)], check=True, stdout=subprocess.DEVNULL)
+            t2 = time.perf_counter()
+            pool_s.append(t1 - t0)
+            batched_s.append(t2 - t1)
+            for c in controllers:
+                name = f"{c.replace(':', '-')}.json"
+                a = json.loads((pool_dir / name).read_text())["episodes"]
+                b = json.loads((batched_dir / name).read_text())["episodes"]
+                equal &= len(a) == len(b) and all(x["score"] == y["score"] and x["metrics"] == y["metrics"]
+                                                  for x, y in zip(a, b))
+    return {"suite": suite, "controllers": controllers, "workers": workers, "rounds": rounds,
+            "pool_s": pool_s, "batched_s": batched_s, "ratios": [p / b for p, b in zip(pool_s, batched_s)],
+            "median_ratio": statistics.median(p / b for p, b in zip(pool_s, batched_s)), "results_equal": equal,
+            "cpu_count": os.cpu_count(), "load_average_1min": os.getloadavg()[0]}
+
+
 def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) -> dict:
     """How to step N arms: control steps/s (summed over arms) of the ways this MuJoCo offers, from the same
     pressing state, interleaved, medians: one MjData in a loop (the raw rate); N datas in a Python loop;
@@ -350,14 +399,14 @@ def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) 
             "mj_step_slowdown_with_python_thread": statistics.median(spin_ratio), "runs": rates}
 
 
-if __name__ == "__main__":  # python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...] [--decisions K]|backends]
+if __name__ == "__main__":  # python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...] [--decisions K]|backends|eval [SUITE]]
     import json
     import sys
 
     what = sys.argv[1] if len(sys.argv) > 1 else "ppo"
-    if what not in ("ppo", "train", "backends"):
-        raise SystemExit(f"usage: python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...]|backends], "
-                         f"got {what!r}")
+    if what not in ("ppo", "train", "backends", "eval"):
+        raise SystemExit(f"usage: python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...]|backends|"
+                         f"eval [SUITE] [--rounds R]], got {what!r}")
     if what == "ppo":
         env_id = sys.argv[2] if len(sys.argv) > 2 else "FTI/ForceTracking-v0"
         print(json.dumps(measure_ppo(env_id=env_id)))
@@ -373,5 +422,14 @@ if __name__ == "__main__":  # python -m fti.bench [ppo [ENV_ID]|train CONFIG [AL
         a = p.parse_args(sys.argv[2:])
         print(json.dumps(measure_training(a.config, a.algo, n_envs=a.n_envs or None, decisions=a.decisions,
                                           repeats=a.repeats)))
+    elif what == "eval":
+        import argparse
+
+        p = argparse.ArgumentParser(prog="python -m fti.bench eval")
+        p.add_argument("suite", nargs="?", default="dev")
+        p.add_argument("--rounds", type=int, default=1)
+        p.add_argument("--workers", type=int, default=2)
+        a = p.parse_args(sys.argv[2:])
+        print(json.dumps(measure_eval(a.suite, rounds=a.rounds, workers=a.workers)))
     else:
         print(json.dumps(measure_backends()))
