@@ -399,7 +399,8 @@ def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) 
             "mj_step_slowdown_with_python_thread": statistics.median(spin_ratio), "runs": rates}
 
 
-if __name__ == "__main__":  # python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...] [--decisions K]|backends|eval [SUITE]]
+# python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...] [--decisions K]|backends|eval [SUITE] [--rounds R]]
+if __name__ == "__main__":
     import json
     import sys
 

@@ -13,22 +13,15 @@ from agents.batched_schedules import BatchedBoost, BatchedDirect, PerEnvSchedule
 from agents.policy_controller import load_policy_controller
 from fti.batched_rollout import run_episodes
 from fti.rollout import run_episode
-from fti_env.scenario import Scenario
-from fti_env.scenario_catalog import load_scenario
+from conftest import short_scenario
 
 
-def _short(name, duration_s, **changes):
-    cfg = load_scenario(name).to_config()
-    cfg.update({"name": f"{name}-short", "duration_s": duration_s,
-                "motion": {"length_m": 0.05, "start_s": 0.05, "end_s": duration_s - 0.05, "z_start_m": 0.3}})
-    cfg.update(changes)
-    return Scenario.from_config(cfg)
-
-
-SCENARIOS = [_short("paper/fig9", 0.5), _short("paper/fig6", 0.4, sensor={"noise_std_n": 0.5, "lowpass_hz": 200.0}),
-             _short("paper/fig8", 0.3, wall={"x_e_m": 0.4, "stiffness": {
+SCENARIOS = [short_scenario("paper/fig9", 0.5),
+             short_scenario("paper/fig6", 0.4, sensor={"noise_std_n": 0.5, "lowpass_hz": 200.0}),
+             short_scenario("paper/fig8", 0.3, wall={"x_e_m": 0.4, "stiffness": {
                  "kind": "piecewise", "k_e_n_per_m": [2.0e4, 1.0e4], "switch_times_s": [0.15]}}),
-             _short("paper/fig6", 0.35, wall={"x_e_m": 0.4, "stiffness": {"kind": "constant", "k_e_n_per_m": 2.0e3}})]
+             short_scenario("paper/fig6", 0.35, wall={"x_e_m": 0.4,
+                                                     "stiffness": {"kind": "constant", "k_e_n_per_m": 2.0e3}})]
 
 
 def _assert_same_trace(got, ref, where):

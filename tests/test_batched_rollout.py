@@ -6,40 +6,39 @@ import pytest
 import yaml
 
 import fti_env  # noqa: F401
+from baselines.jung_hsia_bonitz import JungHsiaBonitz, JungHsiaBonitzGains
 from baselines.registry import make_controller
 from fti.batched_rollout import run_episodes
 from fti.rollout import run_episode
-from fti_env.scenario import Scenario
-from fti_env.scenario_catalog import load_scenario
 from fti_env.validation import ConfigError
+from conftest import short_scenario
 
 
-def _short(name, duration_s, **changes):
-    cfg = load_scenario(name).to_config()
-    cfg.update({"name": f"{name}-short", "duration_s": duration_s,
-                "motion": {"length_m": 0.05, "start_s": 0.05, "end_s": duration_s - 0.05, "z_start_m": 0.3}})
-    cfg.update(changes)
-    return Scenario.from_config(cfg)
+def _make(spec: str):
+    if spec == "jhb_euler":
+        return JungHsiaBonitz(JungHsiaBonitzGains(discretization="euler"))
+    return make_controller(spec)
 
 
 def test_batched_traces_equal_per_episode_traces():
-    scenarios = [_short("paper/fig9", 0.5), _short("paper/fig8", 0.3, wall={
+    scenarios = [short_scenario("paper/fig9", 0.5), short_scenario("paper/fig8", 0.3, wall={
         "x_e_m": 0.4, "stiffness": {"kind": "piecewise", "k_e_n_per_m": [2.0e4, 1.0e4], "switch_times_s": [0.15]}}),
-                 _short("paper/fig6", 0.4, sensor={"noise_std_n": 0.5, "lowpass_hz": 200.0}), _short("paper/fig6", 0.4),
-                 _short("paper/fig9", 0.45), _short("paper/fig6", 0.35)]
+                 short_scenario("paper/fig6", 0.4, sensor={"noise_std_n": 0.5, "lowpass_hz": 200.0}),
+                 short_scenario("paper/fig6", 0.4), short_scenario("paper/fig9", 0.45),
+                 short_scenario("paper/fig6", 0.35)]
     # batched laws (two lee_buss:tuned in one, the paper gains, which diverge, in another) and, without one,
-    # controllers acting one by one (admittance_pi, pure_impedance)
+    # a controller acting one object per episode (an Euler-discretised Jung-Hsia-Bonitz: no batched form)
     specs = ["lee_buss:tuned", "seraji_colbaugh:tuned", "lee_buss:tuned", "lee_buss:paper", "admittance_pi:tuned",
-             "pure_impedance:paper"]
+             "jhb_euler"]
     seeds = [0, 1, 2, 3, 4, 5]
     calls = []
-    batched = run_episodes([make_controller(s) for s in specs], scenarios, seeds, progress=calls.append)
+    batched = run_episodes([_make(s) for s in specs], scenarios, seeds, progress=calls.append)
     # the progress calls: episodes done in fractions, never negative, summing to the batch
     assert len(calls) > 2 and min(calls) >= 0.0 and sum(calls) == pytest.approx(len(specs), abs=1e-9)
     env = gym.make("FTI/ForceTracking-v0", scenario="paper/fig6")
     ended_early = 0
     for spec, sc, seed, got in zip(specs, scenarios, seeds, batched):
-        ref = run_episode(env, make_controller(spec), seed=seed, scenario=sc)
+        ref = run_episode(env, _make(spec), seed=seed, scenario=sc)
         assert got.termination_reason == ref.termination_reason
         ended_early += ref.termination_reason is not None
         assert got.reward == ref.reward and got.scenario == ref.scenario and got.spec == ref.spec
@@ -61,9 +60,9 @@ def test_run_jobs_batched_backend_gives_the_pool_records(cpus, monkeypatch):
 
     monkeypatch.setattr(fti.evaluation, "BATCHED_CPUS", cpus)  # how the two CPUs below are used
 
-    fast = _short("paper/fig6", 0.3, control_hz=250).to_config()  # another rate: its own batch
-    jobs = [("lee_buss:tuned", _short("paper/fig9", 0.4).to_config(), 0), ("seraji_colbaugh:tuned", fast, 1),
-            ("lee_buss:tuned", _short("paper/fig6", 0.35).to_config(), 2)]
+    fast = short_scenario("paper/fig6", 0.3, control_hz=250).to_config()  # another rate: its own batch
+    jobs = [("lee_buss:tuned", short_scenario("paper/fig9", 0.4).to_config(), 0), ("seraji_colbaugh:tuned", fast, 1),
+            ("lee_buss:tuned", short_scenario("paper/fig6", 0.35).to_config(), 2)]
     pool = run_jobs(jobs)
     batched = run_jobs(jobs, backend="batched", batch_size=2, workers=2)
     for a, b in zip(pool, batched):
@@ -82,7 +81,7 @@ def test_several_controllers_in_one_batch_give_each_its_own_results(tmp_path):
     from fti.leaderboard import read_results
 
     paths = []
-    for name, sc in (("a", _short("paper/fig9", 0.4)), ("b", _short("paper/fig6", 0.3, sensor={
+    for name, sc in (("a", short_scenario("paper/fig9", 0.4)), ("b", short_scenario("paper/fig6", 0.3, sensor={
             "noise_std_n": 0.5, "lowpass_hz": 200.0}))):
         path = tmp_path / f"{name}.yaml"
         path.write_text(yaml.safe_dump(sc.to_config()))
