@@ -471,9 +471,7 @@ def for_schedule(num_envs: int, scalar, make_scalar: Callable[[], object]):
     if kind is DirectSchedule:
         return BatchedDirect(num_envs, scalar)
     if kind is ResidualSchedule:
-        law = batched_law(scalar.base, num_envs)
-        if law is not None:
-            return BatchedResidual(num_envs, scalar, law)
+        return residual(num_envs, make_scalar)
     if kind is BoostSchedule:
         law = batched_law(scalar.base, num_envs)
         if law is not None:

@@ -41,12 +41,11 @@ in the results JSON) and is counted as missing by the aggregates, never dropped.
 
 from __future__ import annotations
 
-import functools
-
 import numpy as np
 
 from fti_env.motion import on_grid as motion_on_grid
 from fti_env.safety import SAFETY_FACTOR
+from fti_env.scenario import once_per_scenario
 
 METRICS_VERSION = "2"
 TRANSIENT_S = 1.0
@@ -130,13 +129,10 @@ def f_d_steps(scenario) -> list[float]:
 def disturbances(scenario) -> list[float]:
     """Times (s) of the scenario's other events: k_e switches and the planned crossings of the wall's steps
     (the profile's ``disturbance_positions_m``, reached by the planned motion s_d(t) on the control grid)."""
-    try:
-        return list(_disturbances(scenario))  # once per scenario
-    except TypeError:  # a scenario with an unhashable part
-        return list(_disturbances.__wrapped__(scenario))
+    return list(_disturbances(scenario))
 
 
-@functools.lru_cache(maxsize=1024)
+@once_per_scenario
 def _disturbances(scenario) -> tuple[float, ...]:
     events = list(scenario.wall.stiffness.switch_times_s)
     positions = scenario.wall.profile.disturbance_positions_m()

@@ -171,7 +171,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self.wall = PhysicalWall(self.model)
         self._start_pose_cache: dict[tuple[float, float], np.ndarray] = {}
         self._kout = np.zeros(sample_kernel.N_OUT)  # the sample kernel's output: speed^2, x, z, xdot, zdot
-        self._xdot = self._zdot = 0.0  # the tool's velocity along x and z at the last finite sample
+        self._xdot = self._zdot = 0.0  # the tool's velocity along x and z at the last sample (used if finite)
         self._p_c = np.zeros(3)
         self._v_ff = np.zeros(3)
         self._obs_values = (0.0,) * obs_layout.SIZE  # the last finite observation's fields

@@ -94,10 +94,7 @@ class Scenario:
     def f_d_rms_n(self) -> float:
         """RMS(f_d) (N) over the whole episode on the control grid t_k = k / control_hz, k = 0 .. n_control_steps:
         the score's fixed normaliser (:func:`fti.score.reference_rms_n`)."""
-        try:
-            return _f_d_rms_n(self)  # once per scenario (a suite's scenario is scored once per controller and seed)
-        except TypeError:  # a scenario with an unhashable part
-            return _f_d_rms_n.__wrapped__(self)
+        return _f_d_rms_n(self)
 
     @classmethod
     def from_config(cls, cfg: Any, source: str = "scenario") -> "Scenario":
@@ -174,7 +171,23 @@ class Scenario:
         }
 
 
-@functools.lru_cache(maxsize=1024)
+def once_per_scenario(fn):
+    """``fn(scenario)`` computed once per scenario (a suite's scenario is played and scored once per controller
+    and seed), by an LRU cache; computed each time for a scenario with an unhashable part (a kind with a list
+    field, say)."""
+    cached = functools.lru_cache(maxsize=1024)(fn)
+
+    @functools.wraps(fn)
+    def call(scenario):
+        try:
+            return cached(scenario)
+        except TypeError:
+            return fn(scenario)
+
+    return call
+
+
+@once_per_scenario
 def _f_d_rms_n(sc: Scenario) -> float:
     """:meth:`Scenario.f_d_rms_n`."""
     t = np.arange(sc.n_control_steps + 1) / sc.control_hz
