@@ -9,6 +9,8 @@ regenerates the file.
 
 from __future__ import annotations
 
+import copy
+import functools
 from pathlib import Path
 
 import yaml
@@ -28,13 +30,20 @@ def load_tuned_gains(controller: str, gains_cls):
     path = tuned_path(controller)
     if not path.is_file():
         return None
-    cfg = read_yaml(path)
+    stat = path.stat()  # read again only when the file changed (a controller is made per evaluated episode)
+    cfg = _read_tuned(str(path), stat.st_mtime_ns, stat.st_size)
     if not isinstance(cfg, dict) or "gains" not in cfg:
         raise ConfigError(f"{path}: expected a mapping with 'gains'")
     try:
-        return gains_cls.from_dict(cfg["gains"])
+        return gains_cls.from_dict(copy.deepcopy(cfg["gains"]))  # the cached mapping stays as read
     except ConfigError as exc:
         raise ConfigError(f"{path}: {exc}") from None
+
+
+@functools.lru_cache(maxsize=32)
+def _read_tuned(path: str, mtime_ns: int, size: int):
+    """A tuned preset file's contents, cached by path, modification time and size."""
+    return read_yaml(Path(path))
 
 
 def write_tuned_gains(controller: str, record: dict, out_dir: Path = Path("configs") / "tuned") -> Path:

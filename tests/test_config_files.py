@@ -1,9 +1,11 @@
 """read_yaml, the one YAML reader of every layer: size limit, no anchors or aliases, no duplicated
 keys, UTF-8 only; every failure a one-line ConfigError naming the file."""
 
+import os
 import time
 
 import pytest
+import yaml
 
 from fti_env import config_files
 from fti_env.config_files import MAX_YAML_BYTES, read_yaml
@@ -80,3 +82,23 @@ def test_every_shipped_config_reads():
     assert len(files) >= 15
     for path in files:
         read_yaml(path)
+
+
+def test_a_tuned_preset_rewritten_is_read_again(tmp_path, monkeypatch):
+    """The tuned presets are read once per file version (a controller is made per evaluated episode): a file
+    that ``fti tune`` rewrites gives its new gains at once, and a gains object never shares the cache's."""
+    import baselines.tuned_gains as tuned_gains
+    from baselines.lee_buss import LeeBuss
+    from baselines.registry import make_controller
+
+    monkeypatch.setattr(tuned_gains, "TUNED_DIR", tmp_path)
+    path = tmp_path / "lee_buss.yaml"
+    path.write_text(yaml.safe_dump({"controller": "lee_buss", "gains": {"k_f": 7.0, "k_v_s": 0.5}}))
+    assert make_controller("lee_buss:tuned").gains.k_f == 7.0
+    assert LeeBuss.presets()["tuned"].k_v_s == 0.5
+    path.write_text(yaml.safe_dump({"controller": "lee_buss", "gains": {"k_f": 3.0, "k_v_s": 0.25, "m_kg": 2.0}}))
+    os.utime(path, ns=(path.stat().st_atime_ns, path.stat().st_mtime_ns + 1_000_000))  # a later write
+    got = make_controller("lee_buss:tuned").gains
+    assert (got.k_f, got.k_v_s, got.m_kg) == (3.0, 0.25, 2.0)
+    path.unlink()
+    assert "tuned" not in LeeBuss.presets()
