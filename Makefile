@@ -47,15 +47,14 @@ BASELINES := pure_impedance:paper lee_buss:paper lee_buss:paper_sampled lee_buss
 POLICIES := ppo sac
 METHODS := residual_v1 residual_sc residual_sc_dr residual_lb gain_v1 direct
 
-# on the batched plant (fti eval --backend batched): each suite's baselines and policies in one run (one batch,
-# each its own results file, <controller>.json with ':' as '-'); the same results as --backend pool, faster
+# on the batched plant (fti eval --backend batched): each suite's baselines, policies and trained methods (all
+# their seeds) in one run (one batch, each its own results file: <controller>.json with ':' as '-',
+# method-<method>.json); the same results as --backend pool, faster
 leaderboard: $(STAMP) ## every baseline and pretrained policy on paper, dev and test, every trained method (all its seeds) on each suite -> LEADERBOARD.md
 	for suite in paper dev test; do \
-	  $(FTI) eval $(BASELINES) $(addprefix policy:,$(POLICIES)) --suite $$suite --backend batched --quiet --out-dir $(RESULTS)/$$suite || exit 1; \
+	  $(FTI) eval $(BASELINES) $(addprefix policy:,$(POLICIES)) --methods $(addprefix agents/trained/,$(METHODS)) \
+	    --suite $$suite --backend batched --quiet --out-dir $(RESULTS)/$$suite || exit 1; \
 	done
-	for suite in paper dev test; do for m in $(METHODS); do \
-	  $(FTI) eval --policy agents/trained/$$m/seed* --method $$m --suite $$suite --backend batched --quiet --out $(RESULTS)/$$suite/method-$$m.json || exit 1; \
-	done; done
 	$(FTI) leaderboard $(RESULTS)/paper $(RESULTS)/dev $(RESULTS)/test --out LEADERBOARD.md
 
 tune: $(STAMP)      ## re-run the gain search of every tunable baseline (writes configs/tuned/)

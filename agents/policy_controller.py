@@ -196,6 +196,24 @@ def policy_files(spec: str) -> tuple[Path, Path, dict | None]:
     return model, path / "vecnormalize.pkl", record
 
 
+def method_runs(folder: str | Path) -> list[Path]:
+    """The training runs of a method's folder: its ``seed<k>/`` run directories (as ``fti train`` writes them,
+    ``runs/<algo>/seed<k>``; ``agents/trained/<method>/seed<k>``), by k; at least two, each with its model."""
+    path = Path(folder)
+    if not path.is_dir():
+        raise ConfigError(f"--methods: {str(folder)!r} is not a folder; give a method's folder of training runs "
+                          "seed<k>/ (e.g. agents/trained/gain_v1)")
+    runs = sorted((p for p in path.iterdir() if p.is_dir() and p.name.startswith("seed") and p.name[4:].isdigit()),
+                  key=lambda p: int(p.name[4:]))
+    if len(runs) < 2:
+        raise ConfigError(f"--methods: {str(folder)!r} holds {len(runs)} training run folders seed<k>/; a method is "
+                          "two or more (one run is a policy: give it as policy:<run dir>)")
+    missing = [str(r) for r in runs if not (r / "model.zip").is_file()]
+    if missing:
+        raise ConfigError(f"--methods: {missing} hold no model.zip (not fti train run directories)")
+    return runs
+
+
 def load_policy_controller(spec: str, normalize: bool = True) -> PolicyController:
     """A controller from ``ppo``/``sac``, a run or RL Zoo directory, or a policy .zip; clear errors otherwise.
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 import os
 import statistics
 import time
+from pathlib import Path
 
 import gymnasium as gym
 import mujoco
@@ -246,49 +247,68 @@ def measure_training(config, algo: str = "ppo", n_envs=None, decisions: int = 40
 LEADERBOARD_CONTROLLERS = ("pure_impedance:paper", "lee_buss:paper", "lee_buss:paper_sampled", "lee_buss:tuned",
                            "admittance_pi:tuned", "seraji_colbaugh:tuned", "jung_hsia_bonitz:tuned",
                            "duan_variable_damping:tuned", "policy:ppo", "policy:sac")
+#: the leaderboard's trained methods, all their seeds on each suite (the Makefile's METHODS)
+LEADERBOARD_METHODS = ("residual_v1", "residual_sc", "residual_sc_dr", "residual_lb", "gain_v1", "direct")
+TRAINED_DIR = Path(__file__).resolve().parents[1] / "agents" / "trained"
 
 
-def measure_eval(suite: str = "dev", controllers=LEADERBOARD_CONTROLLERS, rounds: int = 1, workers: int = 2) -> dict:
-    """``make leaderboard``'s evaluations of one suite, whole processes, wall seconds: the old path (one
-    ``fti eval C --backend pool --workers W`` per controller, as the Makefile ran them before the batched
-    plant) against the batched one (one ``fti eval C1 C2 ... --backend batched --out-dir D``), interleaved
-    ``rounds`` times; each round's ratio, and whether every controller's episodes (scores and metrics) are
-    equal between the two."""
+def measure_eval(suites=("dev",), controllers=LEADERBOARD_CONTROLLERS, methods=LEADERBOARD_METHODS,
+                 rounds: int = 1, workers: int = 2) -> dict:
+    """``make leaderboard``'s evaluations of the given suites, whole processes, wall seconds: the old path
+    against the batched one, interleaved ``rounds`` times (old, new, old, new, ...).
+
+    Old, as the Makefile ran them before the batched plant: per suite, one ``fti eval C --backend pool
+    --workers W`` per controller and one ``fti eval --policy M/seed* --method M --backend pool --workers W``
+    per method. New, as the Makefile runs them now: per suite, one ``fti eval C1 C2 ... --methods M1 M2 ...
+    --backend batched --out-dir D``. Returns each round's seconds (also per suite) and ratio, and whether
+    every controller's and method's episodes (scores and metrics) are equal between the two."""
     import json
     import subprocess
     import sys
     import tempfile
-    from pathlib import Path
 
     rounds, workers = as_int("rounds", rounds, low=1), as_int("workers", workers, low=1)
-    controllers = list(controllers)
+    suites, controllers, methods = list(suites), list(controllers), list(methods)
+    if not suites or not (controllers or methods):
+        raise ConfigError("measure_eval: give at least one suite and one controller or method")
+    runs = {m: sorted(str(p) for p in (TRAINED_DIR / m).glob("seed*")) for m in methods}
     fti = [sys.executable, "-m", "fti.cli", "eval"]
+    names = [c.replace(":", "-") for c in controllers] + [f"method-{m}" for m in methods]
+
+    def timed(commands) -> float:
+        t0 = time.perf_counter()
+        for cmd in commands:
+            subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+        return time.perf_counter() - t0
+
     pool_s, batched_s, equal = [], [], True
+    per_suite = {s: {"pool_s": [], "batched_s": []} for s in suites}
     for _ in range(rounds):
         with tempfile.TemporaryDirectory() as tmp:
-            pool_dir, batched_dir = Path(tmp, "pool"), Path(tmp, "batched")
-            pool_dir.mkdir()
-            t0 = time.perf_counter()
-            for c in controllers:
-                subprocess.run([*fti, c, "--suite", suite, "--backend", "pool", "--workers", str(workers), "--quiet",
-                                "--out", str(pool_dir / f"{c.replace(':', '-')}.json")], check=True,
-                               stdout=subprocess.DEVNULL)
-            t1 = time.perf_counter()
-            subprocess.run([*fti, *controllers, "--suite", suite, "--backend", "batched", "--workers", str(workers),
-                            "--quiet", "--out-dir", str(batched_dir)], check=True, stdout=subprocess.DEVNULL)
-            t2 = time.perf_counter()
-            pool_s.append(t1 - t0)
-            batched_s.append(t2 - t1)
-            for c in controllers:
-                name = f"{c.replace(':', '-')}.json"
-                a = json.loads((pool_dir / name).read_text())["episodes"]
-                b = json.loads((batched_dir / name).read_text())["episodes"]
-                equal &= len(a) == len(b) and all(x["score"] == y["score"] and x["metrics"] == y["metrics"]
-                                                  for x, y in zip(a, b))
-    return {"suite": suite, "controllers": controllers, "workers": workers, "rounds": rounds,
-            "pool_s": pool_s, "batched_s": batched_s, "ratios": [p / b for p, b in zip(pool_s, batched_s)],
-            "median_ratio": statistics.median(p / b for p, b in zip(pool_s, batched_s)), "results_equal": equal,
-            "cpu_count": os.cpu_count(), "load_average_1min": os.getloadavg()[0]}
+            for suite in suites:
+                out = Path(tmp, "pool", suite)
+                old = [[*fti, c, "--suite", suite, "--backend", "pool", "--workers", str(workers), "--quiet",
+                        "--out", str(out / f"{c.replace(':', '-')}.json")] for c in controllers]
+                old += [[*fti, "--policy", *runs[m], "--method", m, "--suite", suite, "--backend", "pool", "--workers",
+                         str(workers), "--quiet", "--out", str(out / f"method-{m}.json")] for m in methods]
+                per_suite[suite]["pool_s"].append(timed(old))
+            for suite in suites:
+                methods_args = ["--methods", *(str(TRAINED_DIR / m) for m in methods)] if methods else []
+                new = [*fti, *controllers, *methods_args, "--suite", suite, "--backend", "batched", "--workers",
+                       str(workers), "--quiet", "--out-dir", str(Path(tmp, "batched", suite))]
+                per_suite[suite]["batched_s"].append(timed([new]))
+                for name in names:
+                    a = json.loads(Path(tmp, "pool", suite, f"{name}.json").read_text())["episodes"]
+                    b = json.loads(Path(tmp, "batched", suite, f"{name}.json").read_text())["episodes"]
+                    equal &= len(a) == len(b) and all(x["score"] == y["score"] and x["metrics"] == y["metrics"]
+                                                      for x, y in zip(a, b))
+        pool_s.append(sum(v["pool_s"][-1] for v in per_suite.values()))
+        batched_s.append(sum(v["batched_s"][-1] for v in per_suite.values()))
+    ratios = [p / b for p, b in zip(pool_s, batched_s)]
+    return {"suites": suites, "controllers": controllers, "methods": methods, "workers": workers, "rounds": rounds,
+            "pool_s": pool_s, "batched_s": batched_s, "ratios": ratios, "median_ratio": statistics.median(ratios),
+            "per_suite": per_suite, "results_equal": equal, "cpu_count": os.cpu_count(),
+            "load_average_1min": os.getloadavg()[0]}
 
 
 def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) -> dict:
@@ -399,7 +419,8 @@ def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) 
             "mj_step_slowdown_with_python_thread": statistics.median(spin_ratio), "runs": rates}
 
 
-# python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...] [--decisions K]|backends|eval [SUITE] [--rounds R]]
+# python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...] [--decisions K]|backends|
+#                      eval [SUITE ...] [--no-methods] [--rounds R]]
 if __name__ == "__main__":
     import json
     import sys
@@ -407,7 +428,7 @@ if __name__ == "__main__":
     what = sys.argv[1] if len(sys.argv) > 1 else "ppo"
     if what not in ("ppo", "train", "backends", "eval"):
         raise SystemExit(f"usage: python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...]|backends|"
-                         f"eval [SUITE] [--rounds R]], got {what!r}")
+                         f"eval [SUITE ...] [--no-methods] [--rounds R]], got {what!r}")
     if what == "ppo":
         env_id = sys.argv[2] if len(sys.argv) > 2 else "FTI/ForceTracking-v0"
         print(json.dumps(measure_ppo(env_id=env_id)))
@@ -426,11 +447,14 @@ if __name__ == "__main__":
     elif what == "eval":
         import argparse
 
-        p = argparse.ArgumentParser(prog="python -m fti.bench eval")
-        p.add_argument("suite", nargs="?", default="dev")
+        p = argparse.ArgumentParser(prog="python -m fti.bench eval",
+                                    description="make leaderboard's evaluations, old path (pool) vs batched")
+        p.add_argument("suites", nargs="*", default=["dev"], help="suites [dev]; paper dev test: the whole target")
+        p.add_argument("--no-methods", action="store_true", help="the controllers only, not the trained methods")
         p.add_argument("--rounds", type=int, default=1)
         p.add_argument("--workers", type=int, default=2)
         a = p.parse_args(sys.argv[2:])
-        print(json.dumps(measure_eval(a.suite, rounds=a.rounds, workers=a.workers)))
+        print(json.dumps(measure_eval(a.suites, methods=() if a.no_methods else LEADERBOARD_METHODS,
+                                      rounds=a.rounds, workers=a.workers)))
     else:
         print(json.dumps(measure_backends()))

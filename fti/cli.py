@@ -104,7 +104,7 @@ def cmd_eval(args) -> int:
     workers = cli_args.workers("--workers", args.workers)
     if args.scenario:
         cli_args.distinct_paths("--scenario", args.scenario)
-    several = len(args.controller) > 1
+    several = len(args.controller) > 1 or bool(args.methods)
     args.controller = args.controller if several else (args.controller[0] if args.controller else None)
     if args.no_normalize and not args.policy:
         raise ConfigError("--no-normalize: applies to learned policies; give them with --policy")
@@ -120,12 +120,12 @@ def cmd_eval(args) -> int:
         specs = list(args.controller)
     else:
         specs = [f"{prefix}:{p}" for p in args.policy] if args.policy else ([args.controller] if args.controller else [])
-    if not specs:
-        raise ConfigError("give a controller (e.g. lee_buss:tuned) or --policy ppo")
+    if not specs and not several:
+        raise ConfigError("give a controller (e.g. lee_buss:tuned), --policy ppo or --methods FOLDER")
     if len(specs) > 1 and not args.method and not several:
         raise ConfigError(f"--method: several policies ({len(specs)}) are the training runs of one method; "
                           "name it, e.g. --method ppo")
-    if args.method and len(specs) == 1:
+    if args.method and len(specs) == 1 and not several:
         raise ConfigError("--method: labels a method of several training runs; give them all with --policy")
     if args.scenario:
         scs = [load_scenario(p) for p in args.scenario]
@@ -171,8 +171,9 @@ def cmd_eval(args) -> int:
 
 
 def _eval_each(args, suite, seeds, workers) -> int:
-    """``fti eval A B ...``: each controller its own results (as ``fti eval A``, ``fti eval B``), their
-    episodes run together (on the batched backend, one batch)."""
+    """``fti eval A B ... --methods M ...``: each controller and each method its own results (as ``fti eval A``,
+    ``fti eval --policy M/seed* --method M``), their episodes run together (on the batched backend, one batch)."""
+    from agents.policy_controller import method_runs
     from fti.evaluation import evaluate_each, sidecar, write_results
     from fti.leaderboard import markdown_table
     from fti_env.validation import ConfigError
@@ -181,19 +182,25 @@ def _eval_each(args, suite, seeds, workers) -> int:
 
     given = [k for k in ("policy", "method", "shard", "jsonl", "out") if getattr(args, k)]
     if given:
-        raise ConfigError(f"several controllers: each gets its own results in --out-dir; without "
-                          f"{['--' + k for k in given]} (a learned policy is the controller 'policy:<name>')")
+        raise ConfigError(f"several controllers or --methods: each gets its own results in --out-dir; without "
+                          f"{['--' + k for k in given]} (a learned policy is the controller 'policy:<name>', "
+                          "a method of training runs is --methods FOLDER)")
     repeated = sorted({c for c in args.controller if args.controller.count(c) > 1})
     if repeated:
         raise ConfigError(f"controller: each once, {repeated} repeated")
+    methods = [(Path(m).resolve().name, [f"policy:{run}" for run in method_runs(m)]) for m in args.methods or []]
+    names = [name for name, _ in methods]
+    repeated = sorted({n for n in names if names.count(n) > 1})
+    if repeated:
+        raise ConfigError(f"--methods: a method is named by its folder; {repeated} named twice")
     folder = cli_args.output_folder("--out-dir", args.out_dir or "runs/results")
-    outs = [folder / (f"{_slug(c)}.json" if args.out_dir else f"{_slug(c)}__{_slug(suite.name)}.json")
-            for c in args.controller]
+    stems = [_slug(c) for c in args.controller] + [f"method-{_slug(n)}" for n in names]
+    outs = [folder / (f"{stem}.json" if args.out_dir else f"{stem}__{_slug(suite.name)}.json") for stem in stems]
     for out in outs:
         cli_args.output_file("--out-dir", out, suffix=".json",
                              companions=[sidecar(out, "traces.npz"), sidecar(out, "episodes.csv")])
-    done = evaluate_each(args.controller, suite, seeds=seeds, workers=workers, progress=not args.quiet,
-                         backend=args.backend)
+    done = evaluate_each([*args.controller, *methods], suite, seeds=seeds, workers=workers,
+                         progress=not args.quiet, backend=args.backend)
     for (results, traces), out in zip(done, outs):
         write_results(results, None if args.no_traces else traces, out)
     print(markdown_table([r for r, _ in done]))
@@ -380,6 +387,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--policy", nargs="+", help="a learned policy: ppo, sac (shipped), or a policy .zip; several "
                    ".zip files = the training runs of one method (with --method)")
     s.add_argument("--method", help="the name of a method evaluated as all its training runs (--policy A B ...)")
+    s.add_argument("--methods", nargs="+", metavar="FOLDER",
+                   help="trained methods, each a folder of training runs seed<k>/ (e.g. agents/trained/gain_v1): "
+                   "each evaluated as --policy FOLDER/seed* --method <folder name>, into method-<name>.json in "
+                   "--out-dir, their episodes run together with the controllers given")
     s.add_argument("--no-normalize", action="store_true",
                    help="run the --policy models without VecNormalize statistics (models trained without them)")
     s.add_argument("--suite", help="paper [default], dev, test, or a suite YAML path")

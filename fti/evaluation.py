@@ -12,8 +12,8 @@ or in a local process pool with ``workers > 1`` (each worker builds its own
 env), or (``backend="batched"``) as one batch on the batched plant, its physics
 on ``workers`` threads (:mod:`fti.batched_rollout`; the same records, bit for
 bit). :func:`evaluate` builds the jobs and the results dict from the records;
-:func:`evaluate_each` evaluates several controllers, each its own results,
-with their episodes in one :func:`run_jobs` call (``fti eval A B ...``).
+:func:`evaluate_each` evaluates several controllers and methods, each its own
+results, with their episodes in one :func:`run_jobs` call (``fti eval A B ... --methods M ...``).
 
 A learned *method* is evaluated as all of its training runs at once
 (``controller_specs`` with several entries, e.g. one ``policy:<path>`` per
@@ -177,8 +177,10 @@ class _Controllers:
 
 
 #: how the batched backend uses several CPUs: "processes" (the jobs dealt to one batch per process, its
-#: physics on one thread: the Python side runs in parallel too) or "threads" (one batch, physics threads)
-BATCHED_CPUS = "threads"
+#: physics on one thread: the Python side runs in parallel too) or "threads" (one batch, physics threads).
+#: Processes: with the trained methods in the batch (make leaderboard), Python is about half of a step
+#: (the policies' forwards and schedules); docs/performance.md
+BATCHED_CPUS = "processes"
 
 
 def _run_batched_on(jobs: list[tuple[str, dict, int]], batch_size: int, bar, workers: int,
@@ -247,8 +249,9 @@ def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar, thread
     controllers = _Controllers(templates)
     for idx in groups.values():
         idx.sort(key=lambda i: scenarios[i].n_control_steps)
-        for start in range(0, len(idx), batch_size):
-            chunk = idx[start:start + batch_size]
+        size = -(-len(idx) // -(-len(idx) // batch_size))  # as few batches as batch_size allows, of equal sizes
+        for start in range(0, len(idx), size):
+            chunk = idx[start:start + size]
             traces = run_episodes([controllers.new(jobs[i][0]) for i in chunk], [scenarios[i] for i in chunk],
                                   [jobs[i][2] for i in chunk], nthread=threads, progress=bar.update)
             for i, trace in zip(chunk, traces):
@@ -358,27 +361,29 @@ def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] |
     return _results(name, runs, suite, seeds, plan, episodes, time.perf_counter() - t0, workers)
 
 
-def evaluate_each(controller_specs: list[str], suite: Suite, seeds: list[int] | None = None, workers: int = 1,
+def evaluate_each(entries: list, suite: Suite, seeds: list[int] | None = None, workers: int = 1,
                   progress: bool = True, backend: str = "batched") -> list[tuple[dict, list[dict] | None]]:
-    """:func:`evaluate` of each controller on its own (one results dict each, the same as one ``evaluate``
-    call per controller), their episodes run together in one :func:`run_jobs` call: on the batched
-    plant, one batch of every controller's episodes. ``wall_time_s`` is the joint run's, and
-    ``run_with`` lists the controllers it ran with."""
-    specs = list(controller_specs)
-    if not specs or len(set(specs)) != len(specs):
-        raise ValueError(f"evaluate_each: each controller once, got {specs}")
-    planned = [plan_jobs(spec, suite, seeds) for spec in specs]
+    """:func:`evaluate` of each entry on its own (one results dict each, the same as one ``evaluate`` call
+    per entry), their episodes run together in one :func:`run_jobs` call: on the batched plant, one batch
+    of every entry's episodes. An entry is a controller spec (its own label) or a method,
+    ``(label, [run spec, ...])`` (``evaluate(runs, label=label)``). ``wall_time_s`` is the joint run's, and
+    ``run_with`` lists the labels it ran with."""
+    named = [(e, e) if isinstance(e, str) else (e[0], list(e[1])) for e in entries]
+    labels = [label for label, _ in named]
+    if not named or len(set(labels)) != len(labels):
+        raise ValueError(f"evaluate_each: each controller or method once, got {labels}")
+    planned = [plan_jobs(runs, suite, seeds, None if isinstance(runs, str) else label) for label, runs in named]
     jobs = [job for p in planned for job in p[3]]
     workers = max(1, min(workers, len(jobs)))
     t0 = time.perf_counter()
     templates = {spec: c for p in planned for spec, c in p[4].items()}
-    records = run_jobs(jobs, workers=workers, progress=progress, desc=f"{len(specs)} controllers on {suite.name}",
+    records = run_jobs(jobs, workers=workers, progress=progress, desc=f"{len(named)} controllers on {suite.name}",
                        backend=backend, templates=templates)
     wall_s = time.perf_counter() - t0
     out, start = [], 0
-    for spec, (runs, run_seeds, plan, own, _) in zip(specs, planned):
-        res, traces = _results(spec, runs, suite, run_seeds, plan, records[start:start + len(own)], wall_s, workers)
-        res["run_with"] = specs
+    for label, (runs, run_seeds, plan, own, _) in zip(labels, planned):
+        res, traces = _results(label, runs, suite, run_seeds, plan, records[start:start + len(own)], wall_s, workers)
+        res["run_with"] = labels
         out.append((res, traces))
         start += len(own)
     return out

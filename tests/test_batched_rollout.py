@@ -102,3 +102,76 @@ def test_several_controllers_in_one_batch_give_each_its_own_results(tmp_path):
             assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k], equal_nan=True) for k in a)
     assert main(["eval", "lee_buss:tuned", "lee_buss:tuned", *scen]) == 2  # each controller once
     assert main(["eval", *specs, *scen, "--out", str(tmp_path / "x.json")]) == 2  # one file per controller
+
+
+def _method_folder(tmp_path, name: str, seeds: dict[str, str]):
+    """A method's folder of training runs: ``seed<k>/`` copies of shipped runs (k -> the run copied)."""
+    import shutil
+    from pathlib import Path
+
+    trained = Path(__file__).resolve().parents[1] / "agents" / "trained"
+    folder = tmp_path / name
+    for k, run in seeds.items():
+        shutil.copytree(trained / run, folder / f"seed{k}")
+    return folder
+
+
+def test_methods_in_one_batch_give_each_the_results_of_its_own_eval(tmp_path):
+    """``fti eval C --methods M1 M2 --backend batched --out-dir D``: each method's ``method-<name>.json`` is
+    the file ``fti eval --policy M/seed* --method <name> --backend pool`` writes (but for when it ran), its
+    runs in the order of k (seed2 before seed10, not as text sorts them)."""
+    from fti.cli import main
+    from fti.evaluation import load_traces
+    from fti.leaderboard import read_results
+
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump(short_scenario("paper/fig6", 0.3, sensor={
+        "noise_std_n": 0.5, "lowpass_hz": 200.0}).to_config()))
+    scen = ["--scenario", str(path), "--seeds", "0", "1", "--quiet"]
+    gain = _method_folder(tmp_path, "gains", {"10": "gain_v1/seed1", "2": "gain_v1/seed3"})
+    resid = _method_folder(tmp_path, "resid", {"0": "residual_v1/seed0", "1": "residual_v1/seed4"})
+    assert main(["eval", "lee_buss:tuned", *scen, "--methods", str(gain), str(resid), "--backend", "batched",
+                 "--out-dir", str(tmp_path / "batched")]) == 0
+    for folder, order in ((gain, ["seed2", "seed10"]), (resid, ["seed0", "seed1"])):
+        runs = [str(folder / s) for s in order]
+        ref_path = tmp_path / f"{folder.name}.json"
+        assert main(["eval", "--policy", *runs, "--method", folder.name, *scen, "--backend", "pool",
+                     "--out", str(ref_path)]) == 0
+        ref, got = read_results(ref_path), read_results(tmp_path / "batched" / f"method-{folder.name}.json")
+        assert got["runs"] == [f"policy:{r}" for r in runs] and got["kind"] == "method"
+        assert got.pop("run_with") == ["lee_buss:tuned", "gains", "resid"]
+        for key in ("created_utc", "wall_time_s", "workers", "_path"):
+            ref.pop(key), got.pop(key)
+        assert got == ref
+        for a, b in zip(load_traces(ref_path), load_traces(tmp_path / "batched" / f"method-{folder.name}.json")):
+            assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k], equal_nan=True) for k in a)
+
+
+def test_bad_methods_are_refused_before_any_work(tmp_path, capsys, monkeypatch):
+    import re
+
+    from fti.cli import main
+
+    def work(*args, **kwargs):
+        raise AssertionError("evaluated before the bad --methods was refused")
+
+    monkeypatch.setattr("fti.evaluation.evaluate_each", work)
+    two = {"0": "gain_v1/seed0", "1": "gain_v1/seed1"}
+    one = _method_folder(tmp_path, "one", {"0": "gain_v1/seed0"})
+    good = _method_folder(tmp_path, "good", two)
+    same_a, same_b = _method_folder(tmp_path / "a", "same", two), _method_folder(tmp_path / "b", "same", two)
+    empty = _method_folder(tmp_path, "empty", two)
+    (empty / "seed1" / "model.zip").unlink()
+    out = ["--suite", "paper", "--quiet", "--out-dir", str(tmp_path / "out")]
+    for argv, match in (
+            (["--methods", str(tmp_path / "none")], r"--methods: '.*none' is not a folder"),
+            (["--methods", str(one)], r"--methods: '.*one' holds 1 training run folders seed<k>/; a method is two"),
+            (["--methods", str(empty)], r"--methods: \['.*empty/seed1'\] hold no model.zip"),
+            (["--methods", str(same_a), str(same_b)], r"--methods: a method is named by its folder; \['same'\] named"),
+            (["--methods", str(good), "--method", "x"], r"without \['--method'\]"),
+            (["--policy", "ppo", "--methods", str(good)], r"without \['--policy'\]"),
+    ):
+        assert main(["eval", *argv, *out]) == 2, argv
+        err = capsys.readouterr().err.strip()
+        assert "\n" not in err and re.search(match, err), (argv, err)
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
