@@ -46,9 +46,10 @@ import platform
 import subprocess
 import tempfile
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from importlib import metadata
 from pathlib import Path
+from queue import Empty
 
 import gymnasium as gym
 import numpy as np
@@ -200,12 +201,36 @@ def _run_batched_on(jobs: list[tuple[str, dict, int]], batch_size: int, bar, wor
     if method == "fork":  # what every process needs, once, before the fork: the env modules, its compiled kernel
         _warm_batched_plant()
     records: list = [None] * len(jobs)
-    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(method)) as pool:
-        futures = {pool.submit(_batched_part, [jobs[i] for i in part], batch_size): part for part in parts}
-        for fut in as_completed(futures):
-            for i, rec in zip(futures[fut], fut.result()):
-                records[i] = rec
-            bar.update(len(futures[fut]))
+    context = multiprocessing.get_context(method)
+    queue = context.Queue()  # (part, episodes done) from the processes, for the progress bar
+    shown = [0.0] * len(parts)  # each part's episodes counted on the bar
+    finished = [False] * len(parts)
+
+    def drain():
+        while True:
+            try:
+                p, n = queue.get_nowait()
+            except Empty:
+                return
+            if not finished[p]:  # a late message of a finished part: already counted whole
+                shown[p] += n
+                bar.update(n)
+
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_report_to,
+                             initargs=(queue,)) as pool:
+        futures = {pool.submit(_batched_part, [jobs[i] for i in part], batch_size, p): p
+                   for p, part in enumerate(parts)}
+        pending = set(futures)
+        while pending:
+            done, pending = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
+            drain()
+            for fut in done:
+                p = futures[fut]
+                for i, rec in zip(parts[p], fut.result()):
+                    records[i] = rec
+                finished[p] = True
+                bar.update(len(parts[p]) - shown[p])
+    queue.close()
     return records
 
 
@@ -230,11 +255,31 @@ def _scenarios(jobs: list[tuple[str, dict, int]]) -> list[Scenario]:
     return [built[id(cfg)] for _, cfg, _ in jobs]
 
 
-def _batched_part(jobs: list[tuple[str, dict, int]], batch_size: int) -> list[dict]:
-    """One process's share of the batched backend: its jobs' records, physics on one thread."""
+_PROGRESS = None  # in a process of the batched backend: the queue its episodes done go to
+
+
+def _report_to(queue) -> None:
+    global _PROGRESS
+    _PROGRESS = queue
+
+
+class _PartProgress:
+    """A progress bar's ``update`` that sends the episodes done to the parent process's bar."""
+
+    def __init__(self, queue, part: int):
+        self.queue, self.part = queue, part
+
+    def update(self, n: float = 1) -> None:
+        self.queue.put((self.part, n))
+
+
+def _batched_part(jobs: list[tuple[str, dict, int]], batch_size: int, part: int) -> list[dict]:
+    """One process's share of the batched backend: its jobs' records, physics on one thread; episodes done
+    reported as they go (every 100 steps of a batch)."""
     from tqdm import tqdm
 
-    return _run_batched(jobs, batch_size, tqdm(disable=True), 1)
+    bar = _PartProgress(_PROGRESS, part) if _PROGRESS is not None else tqdm(disable=True)
+    return _run_batched(jobs, batch_size, bar, 1)
 
 
 def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar, threads: int = 1,

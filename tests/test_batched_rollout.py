@@ -73,6 +73,24 @@ def test_run_jobs_batched_backend_gives_the_pool_records(cpus, monkeypatch):
         run_jobs(jobs, backend="ray")
 
 
+def test_processes_report_episodes_done_as_they_go(monkeypatch):
+    """With the jobs dealt to processes, the progress bar moves while they run (each process's batch
+    reports every 100 steps), and ends at the number of episodes."""
+    import fti.evaluation
+
+    monkeypatch.setattr(fti.evaluation, "BATCHED_CPUS", "processes")
+    jobs = [("lee_buss:tuned", short_scenario("paper/fig6", 1.0).to_config(), seed) for seed in range(4)]
+    calls = []
+
+    class Bar:
+        update = staticmethod(calls.append)
+
+    records = fti.evaluation._run_batched_on(jobs, 1024, Bar(), 2)
+    assert [r["seed"] for r in records] == [0, 1, 2, 3]
+    assert sum(calls) == pytest.approx(len(jobs), abs=1e-9) and min(calls) >= 0
+    assert len([c for c in calls if c > 0]) > 2  # more than one update per process: reported on the way
+
+
 def test_several_controllers_in_one_batch_give_each_its_own_results(tmp_path):
     """``fti eval A B --backend batched --out-dir D``: each controller's results file is the one ``fti eval A
     --backend pool`` writes (but for when it ran), its traces the same arrays."""
