@@ -271,7 +271,9 @@ def measure_eval(suites=("dev",), controllers=LEADERBOARD_CONTROLLERS, methods=L
     suites, controllers, methods = list(suites), list(controllers), list(methods)
     if not suites or not (controllers or methods):
         raise ConfigError("measure_eval: give at least one suite and one controller or method")
-    runs = {m: sorted(str(p) for p in (TRAINED_DIR / m).glob("seed*")) for m in methods}
+    from agents.policy_controller import method_runs
+
+    runs = {m: [str(r) for r in method_runs(TRAINED_DIR / m)] for m in methods}  # as --methods orders them
     fti = [sys.executable, "-m", "fti.cli", "eval"]
     names = [c.replace(":", "-") for c in controllers] + [f"method-{m}" for m in methods]
 
