@@ -406,8 +406,9 @@ def evaluate(controller_specs: str | list[str], suite: Suite, seeds: list[int] |
     return _results(name, runs, suite, seeds, plan, episodes, time.perf_counter() - t0, workers)
 
 
-def evaluate_each(entries: list, suite: Suite, seeds: list[int] | None = None, workers: int = 1,
-                  progress: bool = True, backend: str = "batched") -> list[tuple[dict, list[dict] | None]]:
+def evaluate_each(entries: list[str | tuple[str, list[str]]], suite: Suite, seeds: list[int] | None = None,
+                  workers: int = 1, progress: bool = True,
+                  backend: str = "batched") -> list[tuple[dict, list[dict] | None]]:
     """:func:`evaluate` of each entry on its own (one results dict each, the same as one ``evaluate`` call
     per entry), their episodes run together in one :func:`run_jobs` call: on the batched plant, one batch
     of every entry's episodes. An entry is a controller spec (its own label) or a method,
