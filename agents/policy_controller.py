@@ -33,6 +33,7 @@ from fti_env.config_files import read_yaml
 from fti_env.validation import ConfigError
 
 PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
+TRAINED_DIR = Path(__file__).resolve().parent / "trained"  # every trained method's runs, <method>/seed<k>/
 ALGOS = ("ppo", "sac")
 
 

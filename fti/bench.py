@@ -249,7 +249,6 @@ LEADERBOARD_CONTROLLERS = ("pure_impedance:paper", "lee_buss:paper", "lee_buss:p
                            "duan_variable_damping:tuned", "policy:ppo", "policy:sac")
 #: the leaderboard's trained methods, all their seeds on each suite (the Makefile's METHODS)
 LEADERBOARD_METHODS = ("residual_v1", "residual_sc", "residual_sc_dr", "residual_lb", "gain_v1", "direct")
-TRAINED_DIR = Path(__file__).resolve().parents[1] / "agents" / "trained"
 
 
 def measure_eval(suites=("dev",), controllers=LEADERBOARD_CONTROLLERS, methods=LEADERBOARD_METHODS,
@@ -271,11 +270,13 @@ def measure_eval(suites=("dev",), controllers=LEADERBOARD_CONTROLLERS, methods=L
     suites, controllers, methods = list(suites), list(controllers), list(methods)
     if not suites or not (controllers or methods):
         raise ConfigError("measure_eval: give at least one suite and one controller or method")
-    from agents.policy_controller import method_runs
+    from agents.policy_controller import TRAINED_DIR, method_runs
+    from fti.cli_args import slug
 
     runs = {m: [str(r) for r in method_runs(TRAINED_DIR / m)] for m in methods}  # as --methods orders them
     fti = [sys.executable, "-m", "fti.cli", "eval"]
-    names = [c.replace(":", "-") for c in controllers] + [f"method-{m}" for m in methods]
+    # the results files' names, as fti eval --out-dir names them
+    names = {**{c: slug(c) for c in controllers}, **{m: f"method-{slug(m)}" for m in methods}}
 
     def timed(commands) -> float:
         t0 = time.perf_counter()
@@ -290,16 +291,16 @@ def measure_eval(suites=("dev",), controllers=LEADERBOARD_CONTROLLERS, methods=L
             for suite in suites:
                 out = Path(tmp, "pool", suite)
                 old = [[*fti, c, "--suite", suite, "--backend", "pool", "--workers", str(workers), "--quiet",
-                        "--out", str(out / f"{c.replace(':', '-')}.json")] for c in controllers]
+                        "--out", str(out / f"{names[c]}.json")] for c in controllers]
                 old += [[*fti, "--policy", *runs[m], "--method", m, "--suite", suite, "--backend", "pool", "--workers",
-                         str(workers), "--quiet", "--out", str(out / f"method-{m}.json")] for m in methods]
+                         str(workers), "--quiet", "--out", str(out / f"{names[m]}.json")] for m in methods]
                 per_suite[suite]["pool_s"].append(timed(old))
             for suite in suites:
                 methods_args = ["--methods", *(str(TRAINED_DIR / m) for m in methods)] if methods else []
                 new = [*fti, *controllers, *methods_args, "--suite", suite, "--backend", "batched", "--workers",
                        str(workers), "--quiet", "--out-dir", str(Path(tmp, "batched", suite))]
                 per_suite[suite]["batched_s"].append(timed([new]))
-                for name in names:
+                for name in names.values():
                     a = json.loads(Path(tmp, "pool", suite, f"{name}.json").read_text())["episodes"]
                     b = json.loads(Path(tmp, "batched", suite, f"{name}.json").read_text())["episodes"]
                     equal &= len(a) == len(b) and all(x["score"] == y["score"] and x["metrics"] == y["metrics"]

@@ -274,12 +274,9 @@ class _PartProgress:
 
 
 def _batched_part(jobs: list[tuple[str, dict, int]], batch_size: int, part: int) -> list[dict]:
-    """One process's share of the batched backend: its jobs' records, physics on one thread; episodes done
-    reported as they go (every 100 steps of a batch)."""
-    from tqdm import tqdm
-
-    bar = _PartProgress(_PROGRESS, part) if _PROGRESS is not None else tqdm(disable=True)
-    return _run_batched(jobs, batch_size, bar, 1)
+    """One process's share of the batched backend (in a process :func:`_report_to` set up): its jobs'
+    records, physics on one thread; episodes done reported as they go (every 100 steps of a batch)."""
+    return _run_batched(jobs, batch_size, _PartProgress(_PROGRESS, part), 1)
 
 
 def _run_batched(jobs: list[tuple[str, dict, int]], batch_size: int, bar, threads: int = 1,
