@@ -18,6 +18,14 @@ fixed -50 is less than 13 decisions' worth).
 Episode end as the wrapped env. ``randomize`` (:mod:`agents.domain_randomization`)
 draws the plant and sensor afresh at every reset. The decision rate is
 ``control_hz / control_steps_per_decision`` of the scenario played.
+
+Actions and state are checked as in ``FTI/ForceTracking-v0``: an action must be real numbers
+(float or int) of the action space's shape exactly, all finite; out-of-range values are
+clipped by the schedule; bool, complex, string or ``None`` entries, another shape, NaN or
+inf raise ``ValueError`` naming ``action`` and the value. ``step`` before ``reset`` or after
+the episode ended raises ``RuntimeError``. ``pickle`` (``EzPickle``, also ``copy.deepcopy``)
+rebuilds a fresh env from the constructor's arguments: an env pickled mid-episode comes back
+unstarted and needs ``reset`` (stepping it before is that ``RuntimeError``).
 """
 
 from __future__ import annotations
@@ -35,6 +43,7 @@ from fti_env.safety import SAFETY_FACTOR
 from fti_env.scenario import Scenario
 from fti_env.scenario_family import ScenarioFamily
 from fti_env.validation import as_int
+from fti_env.vector_env import check_action_array
 
 WORST_DECISION_REWARD = 4.0  # tracking (2) + safety (1) + contact (1)
 
@@ -53,6 +62,7 @@ class DecisionEnv(gym.Env, EzPickle):
         self.render_mode = render_mode
         self.action_space = spaces.Box(-1.0, 1.0, shape=schedule.action_shape, dtype=np.float32)
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=schedule.observation_shape, dtype=np.float32)
+        self._episode_end: str | None = "not started"  # why step() must wait for reset(), or None
 
     @property
     def scenario(self):
@@ -81,12 +91,27 @@ class DecisionEnv(gym.Env, EzPickle):
         self._had_contact = False
         self._left = math.ceil(self.scenario.n_control_steps / self.n_inner)
         self.metadata = {**self.metadata, "render_fps": self.decision_hz}
+        self._episode_end = None
         return self.schedule.reset(obs, self.inner.dt, self.inner.x_dc_scale_m), info
 
+    def _check_action(self, action) -> np.ndarray:
+        """The action as float64 of the action space's shape, by the single env's rules; only inside an
+        episode (checked before the schedule or the plant is touched)."""
+        if self._episode_end is not None:
+            if self._episode_end == "not started":
+                raise RuntimeError("step() called before reset(); call reset() first")
+            raise RuntimeError(f"step() called after the episode ended ({self._episode_end}); call reset() first")
+        return check_action_array("action", action, self.action_space.shape)
+
+    def _end_episode(self, terminated: bool, truncated: bool, info: dict) -> None:
+        """Record why the episode ended (the next step() must wait for reset())."""
+        if terminated:
+            self._episode_end = f"terminated ({info.get('termination_reason')})"
+        elif truncated:
+            self._episode_end = f"truncated at duration_s = {self.scenario.duration_s!r} s"
+
     def step(self, action):
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
-        if a.shape != self.action_space.shape or not np.all(np.isfinite(a)):
-            raise ValueError(f"action: expected {self.action_space.shape[0]} finite numbers, got {action!r}")
+        a = self._check_action(action)
         self.schedule.decide(a)
         track = safety = contact = 0.0
         obs, n = self._obs, 0
@@ -107,6 +132,7 @@ class DecisionEnv(gym.Env, EzPickle):
                 break
         self._obs = obs
         self._left -= 1
+        self._end_episode(terminated, truncated, info)
         terms = {"reward_tracking": track / n, "reward_safety": safety / n, "reward_contact": contact / n,
                  "reward_terminal": self._terminal_reward(max(self._left, 0)) if terminated else 0.0}
         info = {**info, **terms, **self._step_info()}

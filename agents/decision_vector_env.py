@@ -13,16 +13,25 @@ info as a dict of arrays with ``_key`` masks.
 
 Not batched: ``randomize`` (domain randomisation changes each plant's model and
 gains per episode) and ``reset(options={"scenario": ...})``; both are refused.
+
+Actions as the single decision env's, one row per sub-env (``(N, *action_shape)``, real finite
+numbers; bool, complex, string or ``None`` entries, another shape, NaN or inf raise
+``ValueError``); ``step`` before ``reset`` raises ``RuntimeError``. Pickling (and
+``copy.deepcopy``) rebuilds a fresh vector env from the constructor's arguments (``EzPickle``),
+which needs ``reset``; ``make_schedules`` must then be picklable (the entry points' are; a
+lambda is refused with a ``TypeError`` that says so).
 """
 
 from __future__ import annotations
 
+import functools
 import math
+import pickle
 from typing import Any, Callable
 
 import numpy as np
 from gymnasium import spaces
-from gymnasium.utils import seeding
+from gymnasium.utils import EzPickle, seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
@@ -30,16 +39,18 @@ from baselines.batched_laws import py_min
 from agents.decision_env import WORST_DECISION_REWARD
 from fti_env.safety import SAFETY_FACTOR
 from fti_env.validation import ConfigError, as_int
-from fti_env.vector_env import ForceTrackingVectorEnv, sub_env_seeds
+from fti_env.vector_env import ForceTrackingVectorEnv, check_action_array, sub_env_seeds
 
 
-class DecisionVectorEnv(VectorEnv):
+class DecisionVectorEnv(VectorEnv, EzPickle):
     """N decision envs of one schedule kind on the batched plant (see the module docstring)."""
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
 
     def __init__(self, num_envs: int, make_schedules: Callable[[int], Any], scenario: Any = "random/train",
                  randomize: dict | None = None, render_mode: str | None = None, nthread: int = 1):
+        # pickled as its constructor's arguments (the plant's MuJoCo batch is not picklable)
+        EzPickle.__init__(self, num_envs, make_schedules, scenario, randomize, render_mode, nthread)
         n = self.num_envs = as_int("num_envs", num_envs, low=1)
         if randomize:
             raise ConfigError("randomize: domain randomisation is not batched; use gymnasium.make (or SB3's "
@@ -63,6 +74,19 @@ class DecisionVectorEnv(VectorEnv):
         self._left = np.zeros(n, np.int64)
         self._autoreset = np.zeros(n, bool)
         self._started = False
+
+    def __getstate__(self) -> dict:
+        """EzPickle's state (the constructor's arguments), refused with a clear TypeError where
+        ``make_schedules`` cannot be pickled (a lambda or a local function)."""
+        make_schedules = self._ezpickle_args[1]
+        try:
+            pickle.dumps(make_schedules)
+        except Exception as exc:
+            raise TypeError(f"cannot pickle this {type(self).__name__}: it is rebuilt from its constructor's "
+                            f"arguments, and make_schedules {make_schedules!r} cannot be pickled ({exc}); "
+                            "pass a module-level function or a functools.partial of one, or build the env with "
+                            "gymnasium.make_vec") from None
+        return EzPickle.__getstate__(self)
 
     # ------------------------------------------------------------------ API
     def reset(self, *, seed: int | list | None = None, options: dict | None = None):
@@ -101,12 +125,9 @@ class DecisionVectorEnv(VectorEnv):
 
     def step(self, actions):
         if not self._started:
-            raise RuntimeError("step() called before reset()")
+            raise RuntimeError("step() called before reset(); call reset() first")
         n = self.num_envs
-        a = np.asarray(actions, dtype=np.float64).reshape(n, -1)
-        if a.shape != (n, *self.single_action_space.shape) or not np.all(np.isfinite(a)):
-            raise ValueError(f"actions: expected {n} rows of {self.single_action_space.shape[0]} finite numbers, "
-                             f"got {np.shape(actions)}")
+        a = check_action_array("actions", actions, (n, *self.single_action_space.shape))
         sched = self.schedule
         resetting = self._autoreset.copy()
         terminated = np.zeros(n, bool)
@@ -207,14 +228,32 @@ class DecisionVectorEnv(VectorEnv):
         self.plant.close()
 
 
+# the entry points' make_schedules: module-level functions (under functools.partial), so the envs pickle
+def _gain_v1_schedules(control_steps_per_decision: int, n: int):
+    from agents.batched_schedules import BatchedGainSchedulerV1
+
+    return BatchedGainSchedulerV1(n, control_steps_per_decision)
+
+
+def _gain_v0_schedules(control_steps_per_decision: int, n: int):
+    from agents.batched_schedules import BatchedGainScheduler
+
+    return BatchedGainScheduler(n, control_steps_per_decision)
+
+
+def _residual_v0_schedules(base: str, max_correction_m: float, control_steps_per_decision: int, n: int):
+    from agents.batched_schedules import residual
+    from agents.residual_v0 import ResidualSchedule
+
+    return residual(n, lambda: ResidualSchedule(base, max_correction_m, control_steps_per_decision))
+
+
 def gain_tuning_v1(num_envs: int, scenario: Any = "random/train", control_steps_per_decision: int = 10,
                    randomize: dict | None = None, render_mode: str | None = None,
                    nthread: int = 1) -> DecisionVectorEnv:
     """``FTI/GainTuning-v1``'s vector_entry_point (``nthread``: the plant's physics threads)."""
-    from agents.batched_schedules import BatchedGainSchedulerV1
-
-    return DecisionVectorEnv(num_envs, lambda n: BatchedGainSchedulerV1(n, control_steps_per_decision), scenario,
-                             randomize, render_mode, nthread)
+    return DecisionVectorEnv(num_envs, functools.partial(_gain_v1_schedules, control_steps_per_decision),
+                             scenario, randomize, render_mode, nthread)
 
 
 class GainTuningV0VectorEnv(DecisionVectorEnv):
@@ -235,20 +274,17 @@ class GainTuningV0VectorEnv(DecisionVectorEnv):
 def gain_tuning_v0(num_envs: int, scenario: Any = "random/train", control_steps_per_decision: int = 10,
                    render_mode: str | None = None, nthread: int = 1) -> GainTuningV0VectorEnv:
     """``FTI/GainTuning-v0``'s vector_entry_point (``nthread``: the plant's physics threads)."""
-    from agents.batched_schedules import BatchedGainScheduler
-
-    return GainTuningV0VectorEnv(num_envs, lambda n: BatchedGainScheduler(n, control_steps_per_decision), scenario,
-                                 None, render_mode, nthread)
+    return GainTuningV0VectorEnv(num_envs, functools.partial(_gain_v0_schedules, control_steps_per_decision),
+                                 scenario, None, render_mode, nthread)
 
 
 def residual_v0(num_envs: int, scenario: Any = "random/train", base: str | None = None,
                 max_correction_m: float = 0.0005, control_steps_per_decision: int = 5,
                 randomize: dict | None = None, render_mode: str | None = None, nthread: int = 1) -> DecisionVectorEnv:
     """``FTI/Residual-v0``'s vector_entry_point (``nthread``: the plant's physics threads)."""
-    from agents.batched_schedules import residual
-    from agents.residual_v0 import DEFAULT_BASE, ResidualSchedule
+    from agents.residual_v0 import DEFAULT_BASE
 
     b = DEFAULT_BASE if base is None else base
-    return DecisionVectorEnv(num_envs, lambda n: residual(
-        n, lambda: ResidualSchedule(b, max_correction_m, control_steps_per_decision)), scenario, randomize,
-        render_mode, nthread)
+    return DecisionVectorEnv(num_envs, functools.partial(_residual_v0_schedules, b, max_correction_m,
+                                                         control_steps_per_decision),
+                             scenario, randomize, render_mode, nthread)

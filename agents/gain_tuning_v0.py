@@ -16,7 +16,9 @@ range of k0 k_f scales with the damping b over k_e T, so the agent sets b too.
 
 ``Box(-1, 1, (3,), float32)``: (k_f, k_v, b) on the log scale tabulated in
 :mod:`agents.gain_schedule` (centre = the tuned preset frozen for v0, ends
-reaching the paper preset). Out-of-range actions are clipped; NaN raises.
+reaching the paper preset). Out-of-range actions are clipped; an action that is not real finite
+numbers of shape (3,) raises ``ValueError``; ``step`` before ``reset`` or after the episode ended
+raises ``RuntimeError`` (:mod:`agents.decision_env`, which also says how the env pickles).
 
 ## Observation Space
 

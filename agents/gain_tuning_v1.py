@@ -38,7 +38,7 @@ log10(1 + var(x)/VAR_PRIOR_M2) and log10 rho of the gains in force on the estima
 control steps in contact (f > 0), pulled towards the prior 1e4 N/m by VAR_PRIOR_M2 of
 pseudo-variance, clipped to [1e2, 1e6] N/m.
 
-Rewards, episode end, ``randomize``: :mod:`agents.decision_env`.
+Rewards, episode end, ``randomize``, the action and state checks and pickling: :mod:`agents.decision_env`.
 ``gymnasium.make("FTI/GainTuning-v1", scenario="random/train", control_steps_per_decision=10, randomize=None)``
 
 ## Version History

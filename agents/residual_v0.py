@@ -15,7 +15,7 @@ steps. a = 0 is the base law exactly, so training starts from the classical law.
 ``Box(-inf, inf, (15,))``: v0's 14 window features (:mod:`agents.gain_schedule`) and the
 previous action.
 
-Rewards, episode end, ``randomize``: :mod:`agents.decision_env`.
+Rewards, episode end, ``randomize``, the action and state checks and pickling: :mod:`agents.decision_env`.
 ``gymnasium.make("FTI/Residual-v0", scenario="random/train", base="seraji_colbaugh:tuned",
 max_correction_m=0.0005, control_steps_per_decision=5, randomize=None)``
 

@@ -49,7 +49,9 @@ One decision per control step while the boost is on (``control_steps_per_decisio
 boost has ended (at most ``max_boost_s`` = 0.1 s, i.e. 50 decisions at 500 Hz; 2-3 on stiff walls), the
 env runs the law alone to the end of the episode (or to ``horizon_s``) inside that final ``step`` and
 returns the rest's reward with it: an RL episode is a handful of decisions, ``terminated`` = True at its
-end (nothing follows it). ``boost=False`` is the law alone (the first step plays the whole episode).
+end (nothing follows it; a ``step`` after it raises ``RuntimeError`` until ``reset``). ``boost=False`` is
+the law alone (the first step plays the whole episode). The action and state checks and pickling are
+:mod:`agents.decision_env`'s.
 
 ## Reward
 
@@ -200,9 +202,7 @@ class ResidualV1Env(DecisionEnv):
         return feats, info
 
     def step(self, action):
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
-        if a.shape != self.action_space.shape or not np.all(np.isfinite(a)):
-            raise ValueError(f"action: expected {self.action_space.shape[0]} finite numbers, got {action!r}")
+        a = self._check_action(action)
         self.schedule.decide(a)
         track, self._first = self._first, 0.0
         obs, info = self._obs, {}
@@ -220,5 +220,9 @@ class ResidualV1Env(DecisionEnv):
         terminal = min(0.0, -(self._n_h + 1) * FLOOR_NRMSE**2 - self._return) if failed else 0.0
         self._return += terminal
         end = terminated or truncated or self._k >= self._n_h
+        if end:
+            self._end_episode(terminated, truncated, info)
+            if self._episode_end is None:  # the reward's horizon reached before the plant's end
+                self._episode_end = f"reached horizon_s = {self.horizon_s!r} s"
         info = {**info, "reward_tracking": track, "reward_terminal": terminal, **self._step_info()}
         return self.schedule.features(), track + terminal, end, False, info

@@ -21,6 +21,14 @@ its derivative, the observation, the reward and the episode end.
   ``terminated = truncated = False`` and its reset info; its action is ignored.
 - ``info`` is a dict of arrays with Gymnasium's ``_key`` masks; ``termination_reason``
   is set (an object array) where a sub-env terminated.
+- **Actions** follow the single env's rules: an array of shape (N, 1) of real numbers
+  (float or int), finite; out-of-range values are clipped to [-1, 1]
+  (``info["action_clipped"]``). Bool, complex, string or ``None`` entries, another
+  shape, NaN or inf raise ``ValueError``; ``step`` before ``reset`` raises
+  ``RuntimeError``, and so does ``step_some`` on a sub-env whose episode ended.
+- **Pickling** (and ``copy.deepcopy``) as the single env's ``EzPickle``: the copy is a
+  fresh vector env rebuilt from the constructor's arguments (MuJoCo's batch cannot be
+  pickled); it needs ``reset``, and stepping it before is the ``RuntimeError`` above.
 
 Only the ``spring`` contact model is batched (the ``mujoco`` one reads its force
 from each data's contact list); render is not offered (render one sub-env with
@@ -38,7 +46,7 @@ from typing import Any
 
 import numpy as np
 from gymnasium import spaces
-from gymnasium.utils import seeding
+from gymnasium.utils import EzPickle, seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
@@ -71,7 +79,37 @@ def sub_env_seeds(seed: int | list | None, n: int) -> list:
     raise ConfigError(f"seed: expected None, an int or a list of {n} seeds, got {seed!r}")
 
 
-class ForceTrackingVectorEnv(VectorEnv):
+def _shown(value: Any, limit: int = 300) -> str:
+    """``value`` for an error message on one line: its repr, an array's as the list of its values (numpy's
+    repr rounds to 8 digits), cut after ``limit`` characters."""
+    text = repr(value.tolist() if isinstance(value, np.ndarray) else value)
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[:limit] + " ..."
+
+
+def check_action_array(field: str, value: Any, shape: tuple[int, ...]) -> np.ndarray:
+    """``value`` as a float64 array after the single env's action rules: real numbers (float or int; no bool,
+    complex, string or None) of exactly ``shape``, all finite. Out-of-range values pass (the envs clip them).
+    Each error is a ``ValueError`` naming ``field`` and the allowed values, with the value given."""
+    shape = tuple(shape)
+    try:
+        given = np.asarray(value)
+    except (ValueError, TypeError):  # e.g. ragged nested lists
+        raise ValueError(f"{field}: expected real numbers (float or int) of shape {shape}, "
+                         f"got {_shown(value)}") from None
+    if given.dtype.kind not in "fiu":
+        raise ValueError(f"{field}: expected real numbers (float or int), got {_shown(value)} of dtype {given.dtype}")
+    if given.shape != shape:
+        raise ValueError(f"{field}: expected shape {shape}, got shape {given.shape}: {_shown(value)}")
+    a = given.astype(np.float64)
+    bad = ~np.isfinite(a)
+    if bad.any():  # the values given and where they are
+        where = np.flatnonzero(bad).tolist() if a.ndim == 1 else [tuple(map(int, i)) for i in np.argwhere(bad)]
+        raise ValueError(f"{field}: must be finite, got {_shown(given[bad])} at {_shown(where)}")
+    return a
+
+
+class ForceTrackingVectorEnv(VectorEnv, EzPickle):
     """N ``FTI/ForceTracking-v0`` sub-envs on one batched plant; see the module docstring."""
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
@@ -79,6 +117,11 @@ class ForceTrackingVectorEnv(VectorEnv):
     def __init__(self, num_envs: int, scenario: Any = "paper/fig6", x_dc_scale_m: float = 0.2,
                  de_f_cutoff_hz: float = 50.0, smooth_weight: float = 1.0, termination_penalty: float = 100.0,
                  nthread: int = 1, render_mode: str | None = None, inner_loop: Any = None):
+        # pickled as its constructor's arguments (MuJoCo's batch is not picklable): a fresh env that needs reset
+        EzPickle.__init__(self, num_envs=num_envs, scenario=scenario, x_dc_scale_m=x_dc_scale_m,
+                          de_f_cutoff_hz=de_f_cutoff_hz, smooth_weight=smooth_weight,
+                          termination_penalty=termination_penalty, nthread=nthread, render_mode=render_mode,
+                          inner_loop=inner_loop)
         n = self.num_envs = as_int("num_envs", num_envs, low=1)
         self.x_dc_scale_m = positive("x_dc_scale_m", x_dc_scale_m)
         self.de_f_cutoff_hz = positive("de_f_cutoff_hz", de_f_cutoff_hz)
@@ -376,17 +419,11 @@ class ForceTrackingVectorEnv(VectorEnv):
         self._write_obs(ids)
 
     def _check_actions(self, actions) -> np.ndarray:
+        """The sub-envs' actions as float64, (N,), by the single env's rules (:func:`check_action_array`);
+        only after a reset (a fresh or an unpickled vector env needs one)."""
         if not self._started:
-            raise RuntimeError("step() called before reset()")
-        n = self.num_envs
-        a_raw = np.asarray(actions, dtype=np.float64)
-        if a_raw.shape != (n, 1):
-            raise ValueError(f"actions: expected shape ({n}, 1), got {np.shape(actions)}")
-        a_raw = a_raw[:, 0]
-        if not np.all(np.isfinite(a_raw)):
-            raise ValueError(f"actions: must be finite, got {a_raw[~np.isfinite(a_raw)].tolist()} "
-                             f"for sub-envs {np.flatnonzero(~np.isfinite(a_raw)).tolist()}")
-        return a_raw
+            raise RuntimeError("step() called before reset(); call reset() first")
+        return check_action_array("actions", actions, (self.num_envs, 1))[:, 0]
 
     def step_some(self, actions, mask: np.ndarray):
         """Step only the sub-envs where ``mask`` (bool, (N,)) is True, without autoreset: the others keep
@@ -398,6 +435,10 @@ class ForceTrackingVectorEnv(VectorEnv):
         mask = np.asarray(mask)
         if mask.shape != (self.num_envs,) or mask.dtype != np.bool_:
             raise ValueError(f"mask: expected a bool array of shape ({self.num_envs},), got {mask!r}")
+        ended = np.flatnonzero(mask & self._autoreset)
+        if len(ended):  # as the single env, an ended episode is not stepped on
+            raise RuntimeError(f"step_some() called on sub-envs {ended.tolist()} whose episode ended; reset them "
+                               "first (reset(options={'reset_mask': ...}))")
         out = self._outputs()
         ids = np.flatnonzero(mask)
         if len(ids):
@@ -594,6 +635,10 @@ class ForceTrackingVectorEnvV1(ForceTrackingVectorEnv):
         super().__init__(num_envs, scenario=scenario, x_dc_scale_m=x_dc_scale_m, de_f_cutoff_hz=de_f_cutoff_hz,
                          smooth_weight=smooth_weight, termination_penalty=termination_penalty, nthread=nthread,
                          render_mode=render_mode, inner_loop=inner_loop)
+        EzPickle.__init__(self, num_envs=num_envs, scenario=scenario, x_dc_scale_m=x_dc_scale_m,
+                          de_f_cutoff_hz=de_f_cutoff_hz, smooth_weight=smooth_weight,
+                          termination_penalty=termination_penalty, normalize_obs=normalize_obs, nthread=nthread,
+                          render_mode=render_mode, inner_loop=inner_loop)
         self.normalize_obs = normalize_obs
 
     def _terminal_reward(self, ids: np.ndarray, k: np.ndarray) -> np.ndarray:
