@@ -3,8 +3,9 @@
 A suite names exactly what a result was run on: each entry of ``scenarios`` is
 a preset name (``paper/fig6``) or a full scenario mapping (as written by
 ``fti suite build``), never a family. ``seeds`` are the env seeds every scenario
-with randomness is run with; a deterministic scenario (:func:`is_deterministic`)
-runs once. A change to a suite's scenarios or seeds bumps its ``version``, but
+with randomness is run with (distinct integers >= 0, at most :data:`MAX_SUITE_SEEDS`);
+a deterministic scenario (:func:`is_deterministic`) runs once. ``name`` is a
+non-empty string on one line. A change to a suite's scenarios or seeds bumps its ``version``, but
 what identifies a result is its **content hash** (:func:`suite_hash`: the
 scenarios' full configs, the seeds run, the score and metric versions): results
 whose hashes differ are never ranked or paired together, whatever their names.
@@ -27,19 +28,20 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from fti.metrics import METRICS_VERSION
 from fti.score import SCORE_VERSION
-from fti_env.config_files import config_path, read_yaml
+from fti_env.config_files import config_path, dump_yaml, read_yaml
 from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
 from fti_env.scenario_family import ScenarioFamily
 from fti_env.desired_force import FORCE_KINDS
-from fti_env.validation import ConfigError, as_int, check_keys
+from fti_env.validation import ConfigError, as_int, as_name, as_text, check_keys
 from fti_env.wall_profile import profile_kinds
 
 SUITE_DIR = config_path("suites")
+#: the most seeds a suite may list: every scenario with noise runs once per seed
+MAX_SUITE_SEEDS = 1000
 
 
 @dataclass(frozen=True)
@@ -84,13 +86,23 @@ def load_suite(spec: str | Path) -> Suite:
         raise ConfigError(f"suite: file {str(path)!r} does not exist")
     cfg = check_keys(str(path), read_yaml(path), ["name", "version", "description", "seeds", "scenarios",
                                                   "generated_by"], required=["name", "version", "seeds", "scenarios"])
+    name = as_name(f"{path}: name", cfg["name"])
+    version = as_int(f"{path}: version", cfg["version"], low=1)
+    description = as_text(f"{path}: description", cfg.get("description", ""))
+    as_text(f"{path}: generated_by", cfg.get("generated_by", ""))
     seeds = cfg["seeds"]
     if not isinstance(seeds, list) or not seeds:
-        raise ConfigError(f"{path}: seeds: expected a non-empty list of integers")
+        raise ConfigError(f"{path}: seeds: expected a non-empty list of integers, got {seeds!r}")
+    if len(seeds) > MAX_SUITE_SEEDS:
+        raise ConfigError(f"{path}: seeds: expected at most {MAX_SUITE_SEEDS} seeds, got {len(seeds)}")
     seeds = tuple(as_int(f"{path}: seeds[{i}]", s, low=0) for i, s in enumerate(seeds))
+    first: dict[int, int] = {}
+    for i, s in enumerate(seeds):  # a repeated seed would count its episodes twice
+        if first.setdefault(s, i) != i:
+            raise ConfigError(f"{path}: seeds[{i}]: seed {s} repeats seeds[{first[s]}]; seeds must be distinct")
     entries = cfg["scenarios"]
     if not isinstance(entries, list) or not entries:
-        raise ConfigError(f"{path}: scenarios: expected a non-empty list")
+        raise ConfigError(f"{path}: scenarios: expected a non-empty list, got {entries!r}")
     scenarios = []
     for i, entry in enumerate(entries):
         try:
@@ -100,11 +112,12 @@ def load_suite(spec: str | Path) -> Suite:
         if isinstance(sc, ScenarioFamily):
             raise ConfigError(f"{path}: scenarios[{i}]: {entry!r} is a family; a suite lists concrete scenarios")
         scenarios.append(sc)
-    names = [s.name for s in scenarios]
-    if len(set(names)) != len(names):
-        raise ConfigError(f"{path}: scenarios: names must be unique")
-    return Suite(name=str(cfg["name"]), version=as_int(f"{path}: version", cfg["version"], low=1),
-                 scenarios=tuple(scenarios), seeds=seeds, description=str(cfg.get("description", "")))
+    first_name: dict[str, int] = {}
+    for i, sc in enumerate(scenarios):
+        if first_name.setdefault(sc.name, i) != i:
+            raise ConfigError(f"{path}: scenarios[{i}]: name {sc.name!r} repeats scenarios[{first_name[sc.name]}]; "
+                              f"names must be unique")
+    return Suite(name=name, version=version, scenarios=tuple(scenarios), seeds=seeds, description=description)
 
 
 def _covers(scenarios: list[Scenario]) -> bool:
@@ -124,6 +137,7 @@ def build_suite(name: str, family: str, n: int, seed: int, seeds: list[int], ver
     next seed until every profile, every f_d shape, a stiffness switch, and both
     ideal and noisy sensors appear, so coverage is guaranteed.
     """
+    as_name("name", name)
     fam = load_scenario(family)
     if not isinstance(fam, ScenarioFamily):
         raise ConfigError(f"family: {family!r} is not a scenario family")
@@ -157,5 +171,5 @@ def build_suite(name: str, family: str, n: int, seed: int, seeds: list[int], ver
 def write_suite(cfg: dict, path: Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w") as fh:
-        yaml.safe_dump(cfg, fh, sort_keys=False, width=120)
+        dump_yaml(cfg, fh, sort_keys=False, width=120)
     return path

@@ -48,7 +48,7 @@ import mujoco
 import numpy as np
 
 from fti_env import inner_loop_kernel as kernel
-from fti_env.validation import ConfigError, as_float, check_keys
+from fti_env.validation import ConfigError, as_float, check_keys, exact
 
 ASSET = "arm7.xml"
 N_JOINTS = 7
@@ -110,9 +110,9 @@ class InnerLoopGains:
         """The sampled inner loop must be stable at the control period (see the module docstring)."""
         rho = self.sampled_spectral_radius(control_period_s)
         if not rho < 1.0:
-            raise ConfigError(f"{field_name}: k_x_per_s = {self.k_x_per_s:g} and k_v_per_s = {self.k_v_per_s:g} "
-                              f"1/s at the control period {control_period_s:g} s give a sampled inner loop with "
-                              f"spectral radius {rho:.4g}, not below the bound 1 (unstable)")
+            raise ConfigError(f"{field_name}: k_x_per_s = {exact(self.k_x_per_s)} and k_v_per_s = "
+                              f"{exact(self.k_v_per_s)} 1/s at the control period {exact(control_period_s)} s give a "
+                              f"sampled inner loop with spectral radius {exact(rho)}, not below the bound 1 (unstable)")
 
     def to_config(self) -> dict:
         return {"k_x_per_s": self.k_x_per_s, "k_v_per_s": self.k_v_per_s, "k_null_per_s": self.k_null_per_s,

@@ -7,7 +7,9 @@
 | ramp     | from_n, to_n, start_s, end_s           | linear from from_n to to_n over [start, end] |
 | sine     | mean_n, amplitude_n, frequency_hz      | mean + amplitude sin(2 pi f t), amplitude < mean |
 
-Every key is required (a desired force has no defaults). Each kind is one class
+Every key is required (a desired force has no defaults). A step's switches lie strictly
+inside the episode and at least one control period apart; the scenario checks that, as it
+knows both (:mod:`fti_env.feasibility`, rule 5). Each kind is one class
 below, registered under its ``kind`` name with :func:`register_force`: it owns
 its parameters (dataclass fields), their checks, f_d(t), its maximum and its
 random draw for a scenario family (:meth:`DesiredForce.draw`). A draw is made
@@ -17,7 +19,7 @@ ranges live in the family YAML, ``force_kinds:`` of ``configs/scenarios/random/*
 | kind     | draw parameters (bounds)                                   | the drawn force                      |
 |----------|------------------------------------------------------------|--------------------------------------|
 | constant | -                                                          | f_d                                  |
-| step     | ratio (> 0), switch_time_fraction ([0, 1])                 | f_d, then f_d ratio from fraction x duration (rounded to 1 ms) |
+| step     | ratio (> 0), switch_time_fraction ((0, 1))                 | f_d, then f_d ratio from fraction x duration (rounded to 1 ms) |
 | ramp     | ratio (> 0), start_fraction, end_fraction ([0, 1], start < end) | f_d to f_d ratio over [start, end] x duration |
 | sine     | amplitude_ratio ([0, 1)), frequency_hz (> 0)               | mean f_d, amplitude f_d amplitude_ratio |
 
@@ -35,12 +37,14 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from fti_env.validation import (ConfigError, as_float, check_keys, choice, float_list, increasing, non_negative,
-                                positive)
+from fti_env.validation import (ConfigError, as_float, check_keys, choice, exact, float_list, increasing,
+                                non_negative, positive)
 
 _FORCES: dict[str, type["DesiredForce"]] = {}
 
 _FRACTION = {"low": 0.0, "high": 1.0}
+#: a switch lies strictly inside the episode (:mod:`fti_env.feasibility`, rule 5)
+_OPEN_FRACTION = {"low": 0.0, "high": 1.0, "low_inclusive": False, "high_inclusive": False}
 _POSITIVE = {"low": 0.0, "low_inclusive": False}
 
 
@@ -175,14 +179,15 @@ class Step(DesiredForce):
     switch_times_s: tuple[float, ...]
 
     kind: ClassVar[str] = "step"
-    DRAW_LIMITS: ClassVar = {"ratio": _POSITIVE, "switch_time_fraction": _FRACTION}
+    DRAW_LIMITS: ClassVar = {"ratio": _POSITIVE, "switch_time_fraction": _OPEN_FRACTION}
 
     @classmethod
     def _parse(cls, c, f):
         values = float_list(f"{f}.f_d_n", c["f_d_n"], positive_values=True)
         times = increasing(f"{f}.switch_times_s", float_list(f"{f}.switch_times_s", c["switch_times_s"]))
         if len(values) != len(times) + 1:
-            raise ConfigError(f"{f}: needs one more f_d_n value than switch_times_s")
+            raise ConfigError(f"{f}: needs one more f_d_n value than switch_times_s "
+                              f"(got {len(values)} values, {len(times)} switches)")
         return cls(tuple(values), tuple(times))
 
     def __call__(self, t_s):
@@ -232,7 +237,7 @@ class Ramp(DesiredForce):
             else ranges["end_fraction"]
         if earliest_end <= latest_start:
             raise ConfigError(f"{field_name}.end_fraction: every end must be after every start "
-                              f"(start up to {latest_start:g}, end from {earliest_end:g})")
+                              f"(start up to {exact(latest_start)}, end from {exact(earliest_end)})")
 
     @classmethod
     def draw(cls, ranges, f_d_n, duration_s, rng):

@@ -60,8 +60,10 @@ error names the field, its value and the bound. The rules:
    ``frequency_hz <= control_hz / 10`` (at least 10 control samples per period, the
    usual rule for sampled control; the Nyquist rate ``control_hz / 2`` is where the
    sampled f_d stops being a sine at all).
-5. **Times inside the episode**: switch times of k_e and f_d and a ramp's
-   ``start_s`` and ``end_s`` within ``[0, duration_s]``.
+5. **Times inside the episode**: switch times of k_e and f_d strictly inside
+   ``(0, duration_s)`` and at least one control period apart (the controller sees
+   f_d once per period: closer switches are never seen apart, and thousands of them
+   only cost time), a ramp's ``start_s`` and ``end_s`` within ``[0, duration_s]``.
 6. **Episode size**: ``duration_s <= MAX_DURATION_S`` (60 s: six times the
    paper's 10 s runs; an episode's trace grows with its length, and a run of 1e9 s
    never ends) and ``physics_hz <= MAX_PHYSICS_HZ`` (100 kHz: 6e6 MuJoCo steps
@@ -98,7 +100,7 @@ import mujoco
 import numpy as np
 
 from fti_env.arm import InnerLoop, load_model, solve_start_pose
-from fti_env.validation import ConfigError
+from fti_env.validation import ConfigError, exact
 
 OMEGA_H_MAX = 0.5
 #: stiffness switches closer together than this compound (the tuned laws take about 0.5 s to bring the
@@ -208,27 +210,37 @@ def check_feasible(sc: "Scenario") -> None:
     safety = sc.safety_force_n
     # 6. episode size first: the rest is cheap but meaningless for an absurd episode
     if sc.duration_s > MAX_DURATION_S:
-        raise ConfigError(f"duration_s: {sc.duration_s:g} s exceeds the bound {MAX_DURATION_S:g} s")
+        raise ConfigError(f"duration_s: {exact(sc.duration_s)} s exceeds the bound {exact(MAX_DURATION_S)} s")
     if sc.physics_hz > MAX_PHYSICS_HZ:
         raise ConfigError(f"physics_hz: {sc.physics_hz} exceeds the bound {MAX_PHYSICS_HZ}")
 
-    # 5. times inside the episode
-    times = [(f"wall.stiffness.switch_times_s[{i}]", t) for i, t in enumerate(sc.wall.stiffness.switch_times_s)]
+    # 5. times inside the episode; switches strictly inside it and one control period apart
     p = sc.force.params
+    schedules = [("wall.stiffness.switch_times_s", sc.wall.stiffness.switch_times_s)]
     if sc.force.kind == "step":
-        times += [(f"force.switch_times_s[{i}]", t) for i, t in enumerate(p["switch_times_s"])]
-    elif sc.force.kind == "ramp":
-        times += [("force.start_s", p["start_s"]), ("force.end_s", p["end_s"])]
-    for name, t in times:
-        if not 0.0 <= t <= sc.duration_s:
-            raise ConfigError(f"{name}: {t:g} s is outside the episode [0, duration_s = {sc.duration_s:g}] s")
+        schedules.append(("force.switch_times_s", p["switch_times_s"]))
+    for field, switches in schedules:
+        for i, t in enumerate(switches):
+            if not 0.0 < t < sc.duration_s:
+                raise ConfigError(f"{field}[{i}]: {exact(t)} s is not strictly inside the episode "
+                                  f"(0, duration_s = {exact(sc.duration_s)}) s")
+            # relative tolerance: 5.002 - 5.0 is 0.0019999999999997797 in floats
+            if i and (t - switches[i - 1]) * sc.control_hz < 1.0 - 1e-9:
+                raise ConfigError(f"{field}[{i}]: {exact(t)} s is {exact(t - switches[i - 1])} s after "
+                                  f"{field}[{i - 1}] = {exact(switches[i - 1])} s; switches must be at least one "
+                                  f"control period (1 / control_hz = {exact(sc.control_period_s)} s) apart")
+    if sc.force.kind == "ramp":
+        for name in ("start_s", "end_s"):
+            if not 0.0 <= p[name] <= sc.duration_s:
+                raise ConfigError(f"force.{name}: {exact(p[name])} s is outside the episode "
+                                  f"[0, duration_s = {exact(sc.duration_s)}] s")
 
     # 2. f_d below the safety limit and within the arm's strength
     f_max = sc.force.max_n()
     if f_max >= safety:
-        raise ConfigError(f"force: max f_d {f_max:g} N must be below safety_force_n = {safety:g} N")
+        raise ConfigError(f"force: max f_d {exact(f_max)} N must be below safety_force_n = {exact(safety)} N")
     if f_max > arm_press_limit_n():
-        raise ConfigError(f"force: max f_d {f_max:g} N exceeds {arm_press_limit_n():.4g} N, what the arm's motors "
+        raise ConfigError(f"force: max f_d {exact(f_max)} N exceeds {exact(arm_press_limit_n())} N, what the arm's motors "
                           f"can press at every pose of the workspace")
 
     # 4. f_d bandwidth
@@ -236,8 +248,8 @@ def check_feasible(sc: "Scenario") -> None:
         f_hz = p["frequency_hz"]
         bound = sc.control_hz / SINE_SAMPLES_PER_PERIOD
         if f_hz > bound:
-            raise ConfigError(f"force.frequency_hz: {f_hz:g} Hz exceeds control_hz / {SINE_SAMPLES_PER_PERIOD} = "
-                              f"{bound:g} Hz (control Nyquist rate {sc.control_hz / 2:g} Hz)")
+            raise ConfigError(f"force.frequency_hz: {exact(f_hz)} Hz exceeds control_hz / {SINE_SAMPLES_PER_PERIOD} = "
+                              f"{exact(bound)} Hz (control Nyquist rate {exact(sc.control_hz / 2)} Hz)")
 
     # 3. stiffness switches
     # Switches closer together than SWITCH_REACTION_S compound: the force has no time to come back
@@ -255,17 +267,17 @@ def check_feasible(sc: "Scenario") -> None:
             if f_after >= safety:
                 within = "" if j == i else f" (with the {j - i} switch(es) within {SWITCH_REACTION_S:g} s after it)"
                 raise ConfigError(
-                    f"wall.stiffness.k_e_n_per_m[{j + 1}]: the switch {k[i]:g} -> {k[i + 1]:g} N/m at t = {t:g} s"
-                    f"{within} scales f_d = {f_before:g} N by {ratio:g} to {f_after:g} N, not below "
-                    f"safety_force_n = {safety:g} N")
+                    f"wall.stiffness.k_e_n_per_m[{j + 1}]: the switch {exact(k[i])} -> {exact(k[i + 1])} N/m at "
+                    f"t = {exact(t)} s{within} scales f_d = {exact(f_before)} N by {exact(ratio)} to {exact(f_after)} N, "
+                    f"not below safety_force_n = {exact(safety)} N")
 
     # 9. sensor
     for name in ("bias_n", "noise_std_n", "resolution_n"):
         value = abs(getattr(sc.sensor, name))
         if value >= safety:
-            raise ConfigError(f"sensor.{name}: |{value:g}| N must be below safety_force_n = {safety:g} N")
+            raise ConfigError(f"sensor.{name}: |{exact(value)}| N must be below safety_force_n = {exact(safety)} N")
     if 0.0 < sc.sensor.resolution_n < MIN_RESOLUTION_N:
-        raise ConfigError(f"sensor.resolution_n: {sc.sensor.resolution_n:g} N is below {MIN_RESOLUTION_N:g} N "
+        raise ConfigError(f"sensor.resolution_n: {exact(sc.sensor.resolution_n)} N is below {exact(MIN_RESOLUTION_N)} N "
                           f"(use 0 for no quantisation)")
 
     # 7. workspace
@@ -274,45 +286,46 @@ def check_feasible(sc: "Scenario") -> None:
     lo, hi = WORKSPACE_X_M
     x_lo, x_hi = sc.wall.x_e_m - size, sc.wall.x_e_m + size
     if not (lo <= x_lo and x_hi <= hi):
-        raise ConfigError(f"wall.profile: the surface spans up to x = [{x_lo:g}, {x_hi:g}] m over the motion "
-                          f"(x_e_m {sc.wall.x_e_m:g} -+ {size:g}), outside the workspace [{lo:g}, {hi:g}] m")
+        raise ConfigError(f"wall.profile: the surface spans up to x = [{exact(x_lo)}, {exact(x_hi)}] m over the motion "
+                          f"(x_e_m {exact(sc.wall.x_e_m)} -+ {exact(size)}), outside the workspace "
+                          f"[{exact(lo)}, {exact(hi)}] m")
     x_start = sc.wall.surface_m(0.0) - sc.gap_m
     if x_start < lo:
-        raise ConfigError(f"initial.gap_m: the start x_e(0) - gap_m = {x_start:g} m is outside the workspace "
-                          f"[{lo:g}, {hi:g}] m")
+        raise ConfigError(f"initial.gap_m: the start x_e(0) - gap_m = {exact(x_start)} m is outside the workspace "
+                          f"[{exact(lo)}, {exact(hi)}] m")
     k_min, k_max = min(k), max(k)
     x_pressed = x_hi + f_max / k_min
     if x_pressed > hi:
-        raise ConfigError(f"wall.stiffness.k_e_n_per_m: pressing f_d = {f_max:g} N into k_e = {k_min:g} N/m puts "
-                          f"the tool at x = {x_pressed:g} m, beyond the workspace bound {hi:g} m")
+        raise ConfigError(f"wall.stiffness.k_e_n_per_m: pressing f_d = {exact(f_max)} N into k_e = {exact(k_min)} N/m "
+                          f"puts the tool at x = {exact(x_pressed)} m, beyond the workspace bound {exact(hi)} m")
 
     # 8. a wall (and a motion) the arm can follow
     v_s, a_s = sc.motion.peak_speed_m_s(), sc.motion.peak_acceleration_m_s2()
     if not v_s <= MAX_TOOL_SPEED_M_S:
-        raise ConfigError(f"motion: peak speed {v_s:g} m/s (length_m / (end_s - start_s) x 15/8) exceeds "
-                          f"{MAX_TOOL_SPEED_M_S:g} m/s")
+        raise ConfigError(f"motion: peak speed {exact(v_s)} m/s (length_m / (end_s - start_s) x 15/8) exceeds "
+                          f"{exact(MAX_TOOL_SPEED_M_S)} m/s")
     if not a_s <= MAX_TOOL_ACCELERATION_M_S2:
-        raise ConfigError(f"motion: peak acceleration {a_s:g} m/s^2 exceeds {MAX_TOOL_ACCELERATION_M_S2:g} m/s^2")
+        raise ConfigError(f"motion: peak acceleration {exact(a_s)} m/s^2 exceeds {exact(MAX_TOOL_ACCELERATION_M_S2)} m/s^2")
     v_n = max_slope * sc.motion.peak_speed_m_s()
     f_lag = k_max * v_n / inner_loop_gain_per_s()
     if f_lag + f_max >= safety:
         raise ConfigError(
-            f"wall.profile: the surface moves along the normal at up to {v_n:g} m/s (slope {max_slope:g} x "
-            f"speed {sc.motion.peak_speed_m_s():g} m/s); the arm (K_x = {inner_loop_gain_per_s():g} 1/s) lags "
-            f"{v_n / inner_loop_gain_per_s():g} m into k_e = {k_max:g} N/m: {f_lag:g} N above f_d = {f_max:g} N, "
-            f"not below safety_force_n = {safety:g} N")
+            f"wall.profile: the surface moves along the normal at up to {exact(v_n)} m/s (slope {exact(max_slope)} x "
+            f"speed {exact(sc.motion.peak_speed_m_s())} m/s); the arm (K_x = {exact(inner_loop_gain_per_s())} 1/s) lags "
+            f"{exact(v_n / inner_loop_gain_per_s())} m into k_e = {exact(k_max)} N/m: {exact(f_lag)} N above "
+            f"f_d = {exact(f_max)} N, not below safety_force_n = {exact(safety)} N")
 
     # 1. stiffness against the physics rate and the control rate
     bound = stiffness_bound_n_per_m(sc.physics_hz, max_slope)
     if k_max > bound:
         raise ConfigError(
-            f"wall.stiffness.k_e_n_per_m: {k_max:g} N/m exceeds {bound:.3g} N/m, the bound at physics_hz = "
-            f"{sc.physics_hz} (omega h <= {OMEGA_H_MAX:g} for the arm's effective mass at the tool, surface "
-            f"slope {max_slope:g}); raise physics_hz or lower k_e")
+            f"wall.stiffness.k_e_n_per_m: {exact(k_max)} N/m exceeds {exact(bound)} N/m, the bound at physics_hz = "
+            f"{sc.physics_hz} (omega h <= {exact(OMEGA_H_MAX)} for the arm's effective mass at the tool, surface "
+            f"slope {exact(max_slope)}); raise physics_hz or lower k_e")
     bound = control_stiffness_bound_n_per_m(sc.control_hz, max_slope)
     if k_max > bound:
         raise ConfigError(
-            f"wall.stiffness.k_e_n_per_m: {k_max:g} N/m exceeds {bound:.3g} N/m, the bound at control_hz = "
-            f"{sc.control_hz} (omega T <= {OMEGA_T_MAX:g}: the contact mode of the arm's effective mass must stay "
-            f"slow enough for the inner loop, sampled once per control period, to damp it; surface slope "
-            f"{max_slope:g}); raise control_hz or lower k_e")
+            f"wall.stiffness.k_e_n_per_m: {exact(k_max)} N/m exceeds {exact(bound)} N/m, the bound at control_hz = "
+            f"{sc.control_hz} (omega T <= {exact(OMEGA_T_MAX)}: the contact mode of the arm's effective mass must "
+            f"stay slow enough for the inner loop, sampled once per control period, to damp it; surface slope "
+            f"{exact(max_slope)}); raise control_hz or lower k_e")

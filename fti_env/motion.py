@@ -11,7 +11,7 @@ import functools
 import math
 from dataclasses import dataclass
 
-from fti_env.validation import ConfigError, as_float, check_keys, non_negative
+from fti_env.validation import ConfigError, as_float, check_keys, exact, non_negative
 
 
 @dataclass(frozen=True)
@@ -34,7 +34,7 @@ class Motion:
             raise ConfigError(f"{field_name}.end_s: must be > start_s ({out.start_s}), got {out.end_s}")
         if out.z_start_m + out.length_m > 0.75:
             raise ConfigError(f"{field_name}: z_start_m + length_m must be <= 0.75 m (the arm's workspace), "
-                              f"got {out.z_start_m + out.length_m:g}")
+                              f"got {exact(out.z_start_m + out.length_m)}")
         return out
 
     def __call__(self, t_s: float) -> tuple[float, float, float]:

@@ -7,7 +7,7 @@ family (a ``family:`` key, see :mod:`fti_env.scenario_family`).
 
 Scenario keys (SI units; defaults in brackets):
 
-- ``name`` [the file's name], ``description`` [""]
+- ``name`` [the file's name]: a non-empty string on one line, ``description`` [""]: a string
 - ``wall``: ``x_e_m`` (wall location at s = 0), ``profile`` (:mod:`fti_env.wall_profile`) [flat],
   ``stiffness`` (:mod:`fti_env.wall_stiffness`), ``contact``: ``spring`` | ``mujoco`` [spring]
 - ``force``: desired force f_d(t) (:mod:`fti_env.desired_force`)
@@ -41,7 +41,7 @@ from fti_env.desired_force import DesiredForce
 from fti_env.feasibility import MAX_DURATION_S, MAX_PHYSICS_HZ, check_feasible
 from fti_env.force_sensor import SensorModel
 from fti_env.motion import Motion
-from fti_env.validation import ConfigError, as_float, as_int, check_keys, choice, positive
+from fti_env.validation import ConfigError, as_float, as_int, as_name, as_text, check_keys, choice, exact, positive
 from fti_env.wall_profile import Flat, WallProfile
 from fti_env.wall_stiffness import StiffnessSchedule
 
@@ -136,11 +136,12 @@ class Scenario:
         duration = as_float("duration_s", cfg.get("duration_s", cls.duration_s), low=0.0, low_inclusive=False,
                             high=MAX_DURATION_S)
         if abs(duration * control_hz - round(duration * control_hz)) > 1e-9:
-            raise ConfigError(f"duration_s: must be a whole number of control periods (1/{control_hz} s), got {duration}")
+            raise ConfigError(f"duration_s: must be a whole number of control periods (1/{control_hz} s), "
+                              f"got {exact(duration)}")
         motion = Motion.from_config(cfg.get("motion"))
         scenario = cls(
-            name=str(cfg.get("name", source)),
-            description=str(cfg.get("description", "")),
+            name=as_name("name", cfg.get("name", source)),
+            description=as_text("description", cfg.get("description", "")),
             wall=wall,
             force=DesiredForce.from_config(cfg["force"]),
             x_d_m=as_float("x_d_m", cfg["x_d_m"], low=0.3, high=0.6),

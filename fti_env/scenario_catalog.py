@@ -25,7 +25,8 @@ def available_scenarios() -> list[str]:
 def resolve_source(spec: Any) -> tuple[Any, str]:
     """Turn a name, path or dict into (parsed config, source label)."""
     if isinstance(spec, dict):
-        return spec, str(spec.get("name", "<dict>"))
+        name = spec.get("name")
+        return spec, name if isinstance(name, str) and name.strip() and name.isprintable() else "<dict>"
     if isinstance(spec, Path) or (isinstance(spec, str) and spec.endswith((".yaml", ".yml"))):
         path = Path(spec)
         if not path.is_file():

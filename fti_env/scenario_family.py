@@ -28,7 +28,7 @@ import numpy as np
 
 from fti_env.desired_force import force_class
 from fti_env.scenario import Scenario
-from fti_env.validation import ConfigError, as_float, check_keys, float_list
+from fti_env.validation import ConfigError, as_float, as_name, as_text, check_keys, exact, float_list
 from fti_env.wall_profile import profile_class
 
 X_E_NOMINAL_M = 0.4
@@ -40,7 +40,7 @@ _FAMILY_KEYS = ["k_e_n_per_m", "stiffness_switch_probability", "stiffness_switch
 def _range(field: str, value, positive_values: bool = False) -> tuple[float, float]:
     lo, hi = float_list(field, value, length=2, positive_values=positive_values)
     if hi < lo:
-        raise ConfigError(f"{field}: expected [low, high] with low <= high, got {[lo, hi]}")
+        raise ConfigError(f"{field}: expected [low, high] with low <= high, got [{exact(lo)}, {exact(hi)}]")
     return lo, hi
 
 
@@ -48,9 +48,11 @@ def _probability(field: str, value) -> float:
     return as_float(field, value, low=0.0, high=1.0)
 
 
-def _fraction_range(field: str, value) -> tuple[float, float]:
+def _open_fraction_range(field: str, value) -> tuple[float, float]:
+    """A range inside (0, 1): a switch time as a fraction of the episode (a switch lies strictly inside it)."""
     lo, hi = _range(field, value)
-    return _probability(f"{field}[0]", lo), _probability(f"{field}[1]", hi)
+    bounds = {"low": 0.0, "high": 1.0, "low_inclusive": False, "high_inclusive": False}
+    return as_float(f"{field}[0]", lo, **bounds), as_float(f"{field}[1]", hi, **bounds)
 
 
 @dataclass(frozen=True)
@@ -79,17 +81,21 @@ class ScenarioFamily:
             f = check_keys("family", cfg["family"], _FAMILY_KEYS, required=_FAMILY_KEYS)
             profile_ranges = _kind_ranges(f["profiles"], "profiles", profile_class)
             force_ranges = _kind_ranges(f["force_kinds"], "force_kinds", force_class)
-            base = dict(cfg.get("base") or {})
+            base = cfg.get("base") or {}
+            if not isinstance(base, dict):
+                raise ConfigError(f"base: expected a mapping of scenario keys, got {base!r}")
+            base = dict(base)
             for key in ("wall", "force", "x_d_m", "sensor", "name"):
                 if key in base:
                     raise ConfigError(f"base.{key}: drawn by the family, not allowed in base")
             fam = cls(
-                name=str(cfg.get("name", source)), base=base, description=str(cfg.get("description", "")),
+                name=as_name("name", cfg.get("name", source)), base=base,
+                description=as_text("description", cfg.get("description", "")),
                 k_e_n_per_m=_range("family.k_e_n_per_m", f["k_e_n_per_m"], positive_values=True),
                 stiffness_switch_probability=_probability("family.stiffness_switch_probability",
                                                           f["stiffness_switch_probability"]),
-                stiffness_switch_time_fraction=_fraction_range("family.stiffness_switch_time_fraction",
-                                                               f["stiffness_switch_time_fraction"]),
+                stiffness_switch_time_fraction=_open_fraction_range("family.stiffness_switch_time_fraction",
+                                                                    f["stiffness_switch_time_fraction"]),
                 stiffness_switch_ratio=_range("family.stiffness_switch_ratio", f["stiffness_switch_ratio"],
                                               positive_values=True),
                 profiles=tuple(profile_ranges), profile_ranges=profile_ranges, f_d_n=_range("family.f_d_n", f["f_d_n"], positive_values=True),
@@ -118,7 +124,7 @@ class ScenarioFamily:
         raise ConfigError(f"{self.name}: no valid draw in {MAX_DRAWS} tries; the last: {last}")
 
     def _draw(self, rng: np.random.Generator, name: str | None) -> dict:
-        duration = float(self.base.get("duration_s", Scenario.duration_s))
+        duration = as_float("base.duration_s", self.base.get("duration_s", Scenario.duration_s))
         lo, hi = self.k_e_n_per_m
         k_e = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
         if rng.uniform() < self.stiffness_switch_probability:

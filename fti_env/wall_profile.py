@@ -51,7 +51,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from fti_env.validation import ConfigError, as_float, check_keys, choice, float_list
+from fti_env.validation import ConfigError, as_float, check_keys, choice, exact, float_list
 
 _PROFILES: dict[str, type["WallProfile"]] = {}
 
@@ -129,7 +129,7 @@ class WallProfile:
         steepest = self.max_abs_slope()
         if steepest > MAX_SLOPE:
             raise ConfigError(f"{field_name}: the {self.kind!r} surface's steepest slope |dx_e/ds| is "
-                              f"{steepest:g} ({self._slope_formula()}), above the bound {MAX_SLOPE:g}")
+                              f"{exact(steepest)} ({self._slope_formula()}), above the bound {exact(MAX_SLOPE)}")
 
     def _slope_formula(self) -> str:
         return "slope"

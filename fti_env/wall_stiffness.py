@@ -3,7 +3,8 @@
 ``constant``: ``{kind: constant, k_e_n_per_m: 1.0e4}``.
 ``piecewise``: ``{kind: piecewise, k_e_n_per_m: [2.0e4, 1.0e4], switch_times_s: [5.0]}``:
 abrupt switches; the value ``k_e_n_per_m[i]`` holds from ``switch_times_s[i-1]``
-(inclusive) to ``switch_times_s[i]``.
+(inclusive) to ``switch_times_s[i]``. The switches lie strictly inside the episode and at
+least one control period apart (checked with the scenario, :mod:`fti_env.feasibility` rule 5).
 """
 
 from __future__ import annotations

@@ -43,7 +43,7 @@ def test_alias_bomb_in_description_fails_at_once(tmp_path):
     (b"a: 1\nb: 2\na: 3\n", r"line 3, column 1: while constructing a mapping: duplicated key 'a' \(first at line 1\)"),
     (b"w:\n  x: 1\n  x: 1\n", r"duplicated key 'x' \(first at line 2\)"),
     (b"a: [1, 2\n", r"malformed YAML: line \d+, column \d+"),
-    (b"[" * 50000 + b"]" * 50000, r"malformed YAML: nested too deeply"),
+    (b"[" * 50000 + b"]" * 50000, r"nested too deeply|exceeded maximum nesting depth"),  # ours or libyaml's
 ])
 def test_refused_yaml(tmp_path, text, match):
     path = _write(tmp_path, text)

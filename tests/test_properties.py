@@ -8,11 +8,10 @@ import math
 import gymnasium as gym
 import numpy as np
 import pytest
-import yaml
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from fti_env.config_files import read_yaml
+from fti_env.config_files import dump_yaml, read_yaml
 from fti_env.scenario import Scenario
 from fti_env.validation import ConfigError
 
@@ -70,7 +69,7 @@ def valid_scenarios(draw) -> dict:
     x_e = draw(_u(0.35, 0.45))
     start = draw(_u(0.0, 0.2))
     cfg = {
-        "name": draw(st.text(max_size=12)),
+        "name": draw(st.text(st.characters(categories=("L", "N", "P", "S")), min_size=1, max_size=12)),  # printable
         "description": draw(st.text(max_size=20)),
         "wall": {"x_e_m": x_e, "profile": draw(_profiles), "stiffness": stiffness,
                  "contact": "spring"},
@@ -165,7 +164,7 @@ def test_valid_scenarios_round_trip_through_a_yaml_file(tmp_path, cfg):
     sc = _load(cfg)
     assume(sc is not None)
     path = tmp_path / "sc.yaml"
-    path.write_text(yaml.safe_dump(sc.to_config(), allow_unicode=True), encoding="utf-8")
+    path.write_text(dump_yaml(sc.to_config(), allow_unicode=True), encoding="utf-8")
     assert Scenario.from_config(read_yaml(path)) == sc
 
 

@@ -103,10 +103,10 @@ def test_issue_stiffness_cases():
     """Issue 11.5: k_e = 1e7 at 2 kHz rejected (physics rate); 1e8 at 20 kHz rejected at the default
     500 Hz control (control rate) and accepted at 5 kHz control; 1e9 at 20 kHz rejected."""
     bound = feasibility.stiffness_bound_n_per_m(2000)
-    with pytest.raises(ConfigError, match=rf"wall\.stiffness\.k_e_n_per_m: 1e\+07 N/m exceeds {re.escape(f'{bound:.3g}')} N/m, "
+    with pytest.raises(ConfigError, match=rf"wall\.stiffness\.k_e_n_per_m: 1e\+07 N/m exceeds {re.escape(repr(bound))} N/m, "
                                           r"the bound at physics_hz = 2000"):
         _load(_fig6(wall=_stiff(1e7)))
-    with pytest.raises(ConfigError, match=r"k_e_n_per_m: 1e\+08 N/m exceeds 4\.38e\+06 N/m, the bound at control_hz = 500 "
+    with pytest.raises(ConfigError, match=r"k_e_n_per_m: 1e\+08 N/m exceeds 43752\d\d\.\d+ N/m, the bound at control_hz = 500 "
                                           r"\(omega T <= 2"):
         _load(_fig6(wall=_stiff(1e8), physics_hz=20000))
     assert _load(_fig6(wall=_stiff(1e8), physics_hz=20000, control_hz=5000)).wall.stiffness(0.0) == 1e8
@@ -171,14 +171,14 @@ _INVALID = [
     (_fig6(force={"kind": "sine", "mean_n": 50.0, "amplitude_n": 10.0, "frequency_hz": 250.0}),
      r"force\.frequency_hz: 250 Hz exceeds control_hz / 10 = 50 Hz \(control Nyquist rate 250 Hz\)"),
     (_fig6(force={"kind": "step", "f_d_n": [40.0, 50.0], "switch_times_s": [-1.0]}),
-     r"force\.switch_times_s\[0\]: -1 s is outside the episode \[0, duration_s = 10\] s"),
+     r"force\.switch_times_s\[0\]: -1 s is not strictly inside the episode \(0, duration_s = 10\) s"),
     (_fig6(force={"kind": "step", "f_d_n": [40.0, 50.0], "switch_times_s": [11.0]}),
-     r"force\.switch_times_s\[0\]: 11 s is outside the episode"),
+     r"force\.switch_times_s\[0\]: 11 s is not strictly inside the episode"),
     (_fig6(force={"kind": "ramp", "from_n": 40.0, "to_n": 50.0, "start_s": 1.0, "end_s": 20.0}),
      r"force\.end_s: 20 s is outside the episode"),
     (_fig6(wall={"x_e_m": 0.4, "stiffness": {"kind": "piecewise", "k_e_n_per_m": [1e4, 2e4],
                                              "switch_times_s": [12.0]}}),
-     r"wall\.stiffness\.switch_times_s\[0\]: 12 s is outside the episode \[0, duration_s = 10\] s"),
+     r"wall\.stiffness\.switch_times_s\[0\]: 12 s is not strictly inside the episode \(0, duration_s = 10\) s"),
     (_fig6(duration_s=1e9), r"duration_s: must be <= 60, got 1e\+09"),
     (_fig6(duration_s=1e308), r"duration_s: must be <= 60, got 1e\+308"),
     (_fig6(duration_s=61.0), r"duration_s: must be <= 60, got 61"),
@@ -190,7 +190,7 @@ _INVALID = [
     (_fig6(motion={"length_m": 0.4, "start_s": 0.0, "end_s": 1e-300, "z_start_m": 0.3}),
      r"motion: peak speed 7\.5e\+299 m/s .* exceeds 1 m/s"),
     (_fig6(motion={"length_m": 0.05, "start_s": 0.5, "end_s": 0.6, "z_start_m": 0.3}),
-     r"motion: peak acceleration 28\.8675 m/s\^2 exceeds 10 m/s\^2"),
+     r"motion: peak acceleration 28\.8675134594813\d* m/s\^2 exceeds 10 m/s\^2"),
     (_fig6(wall=_stiff(1e4, profile={"kind": "sinusoid", "amplitude_m": 0.002, "wavelength_m": 1e-320})),
      r"wall\.profile\.wavelength_m: must be >= 0\.01, got 9\.99989e-321"),  # the profile's own bound
     (_fig6(wall=_stiff(1e4, profile={"kind": "sinusoid", "amplitude_m": 0.002, "wavelength_m": 1e-6})),
@@ -199,7 +199,7 @@ _INVALID = [
     (_fig6(wall=_stiff(1e4, profile={"kind": "burr", "height_m": 1e300})),
      r"wall\.profile\.height_m: must be <= 0\.05, got 1e\+300"),
     (_fig6(wall=_stiff(1e4, profile={"kind": "sinusoid", "amplitude_m": 0.005, "wavelength_m": 0.05})),
-     r"wall\.profile: the 'sinusoid' surface's steepest slope \|dx_e/ds\| is 0\.628319 .* above the bound 0\.5"),
+     r"wall\.profile: the 'sinusoid' surface's steepest slope \|dx_e/ds\| is 0\.62831853\d* .* above the bound 0\.5"),
     (_fig6(wall={**_stiff(1e4, profile={"kind": "tilt", "slope": 0.5}), "x_e_m": 0.45}),
      r"wall\.profile: the surface spans up to x = \[0\.25, 0\.65\] m over the motion \(x_e_m 0\.45 -\+ 0\.2\), "
      r"outside the workspace \[0\.25, 0\.6\] m"),

@@ -221,9 +221,9 @@ def test_applied_force_follows_the_true_wall_every_substep_and_is_the_reported_o
 @pytest.mark.parametrize("cfg, match", [
     ({"kind": "sinusoid", "wavelength_m": 1e-6}, r"wall\.profile\.wavelength_m: must be >= 0\.01, got 1e-06"),
     ({"kind": "sinusoid", "amplitude_m": 0.01, "wavelength_m": 0.1},
-     r"wall\.profile: the 'sinusoid' surface's steepest slope \|dx_e/ds\| is 0\.628319 .*bound 0\.5"),
+     r"wall\.profile: the 'sinusoid' surface's steepest slope \|dx_e/ds\| is 0\.62831853\d* .*bound 0\.5"),
     ({"kind": "indent", "depth_m": 10.0}, r"wall\.profile\.depth_m: must be <= 0\.05, got 10"),
-    ({"kind": "indent", "depth_m": 0.04, "half_width_m": 0.05}, r"steepest slope \|dx_e/ds\| is 0\.8 .*bound 0\.5"),
+    ({"kind": "indent", "depth_m": 0.04, "half_width_m": 0.05}, r"steepest slope \|dx_e/ds\| is 0\.7999999\d* .*bound 0\.5"),
     ({"kind": "burr", "center_m": 5.0}, r"wall\.profile\.center_m: must be <= 1, got 5"),
     ({"kind": "step", "height_m": 1e300}, r"wall\.profile\.height_m: must be <= 0\.05, got 1e\+300"),
     ({"kind": "step", "ramp_slope": 0.0}, r"wall\.profile\.ramp_slope: must be > 0, got 0"),

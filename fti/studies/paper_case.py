@@ -60,7 +60,7 @@ from baselines.pure_impedance import PureImpedance
 from fti_env.motion import Motion
 from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
-from fti_env.validation import ConfigError, as_float, choice, non_negative, positive
+from fti_env.validation import ConfigError, as_float, choice, exact, non_negative, positive
 from fti_env.wall_profile import WallProfile
 from fti_env.wall_stiffness import StiffnessSchedule
 
@@ -107,7 +107,7 @@ class PaperCase:
         for s_k in self.profile.kinks():  # x_e(t) must be continuous (a kink is fine, a jump is not)
             jump = self.profile.offset(s_k + 1e-12) - self.profile.offset(s_k - 1e-12)
             if abs(jump) > 1e-9:
-                raise ConfigError(f"profile.kind: {self.profile.kind!r} jumps by {jump:g} m at s = {s_k:g} m; "
+                raise ConfigError(f"profile.kind: {self.profile.kind!r} jumps by {exact(jump)} m at s = {exact(s_k)} m; "
                                   "the continuous-time model needs a continuous wall x_e(t)")
         choice("law", self.law, LAWS)
         as_float("x_d_m", self.x_d_m)
