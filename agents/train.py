@@ -13,7 +13,7 @@ never reads: ``eval_freq`` (env steps between evaluations), ``n_eval_episodes``,
 A run writes ``runs/<algo>/<id>/`` (id ``seed<seed>`` unless ``--run-dir``):
 ``config.yml`` (the run record: algo, seed, env id, the env's settings and fti's),
 ``versions.json``, ``monitor/`` (``Monitor`` CSVs; an env id with a native vector env, its
-``vector_entry_point`` (all but Residual-v1), trains on it through :mod:`agents.sb3_vec_env`, else,
+``vector_entry_point`` (every id has one), trains on it through :mod:`agents.sb3_vec_env`, else,
 and always with ``randomize``, on SB3's ``DummyVecEnv``; ``summary.json``'s ``vec_env`` says
 which), ``tb/`` (TensorBoard: SB3's scalars plus, at every evaluation, ``fti/force_rmse_n``,
 ``fti/score``, ``fti/failure_rate`` and ``fti/termination/<reason>`` on the eval scenarios), ``curves.jsonl`` (the same numbers,
@@ -38,9 +38,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import yaml
 from stable_baselines3.common.callbacks import BaseCallback
 
+from fti_env.config_files import dump_yaml
 from fti_env.validation import ConfigError, as_int, check_keys
 
 ENV_IDS = ("FTI/GainTuning-v0", "FTI/GainTuning-v1", "FTI/Residual-v0", "FTI/Residual-v1", "FTI/ForceTracking-v1")
@@ -177,7 +177,7 @@ def train(algo: str, config_path: Path, evaluator: Evaluator | None = None, seed
               FTI_KEY: own}
     tracker = _start_tracking(run, record) if track else None  # fail before any work when wandb is missing
     run.mkdir(parents=True, exist_ok=True)
-    (run / "config.yml").write_text(yaml.safe_dump(record, sort_keys=False))
+    (run / "config.yml").write_text(dump_yaml(record, sort_keys=False))
     (run / "versions.json").write_text(json.dumps(provenance or {}, indent=1))
 
     # a native (batched) vector env through helper E's adapter; domain randomisation is not batched

@@ -1,6 +1,6 @@
 """Where the ``tuned`` presets live: the shipped ``configs/tuned/<controller>.yaml``, written by ``fti tune``
-(which writes under the working directory, ``configs/tuned/`` by default: run it from the checkout's root to
-update the shipped presets).
+(which writes under the working directory, ``runs/tuned/`` by default; ``make tune``, run from the checkout's
+root, replaces the shipped presets with ``--out-dir configs/tuned --force``).
 
 Each file records the gains, the search that found them and its objective, so
 a ``tuned`` preset is reproducible: re-running the command in ``generated_by``
@@ -13,9 +13,7 @@ import copy
 import functools
 from pathlib import Path
 
-import yaml
-
-from fti_env.config_files import config_path, read_yaml
+from fti_env.config_files import config_path, dump_yaml, read_yaml
 from fti_env.validation import ConfigError
 
 TUNED_DIR = config_path("tuned")
@@ -46,10 +44,10 @@ def _read_tuned(path: str, mtime_ns: int, size: int):
     return read_yaml(Path(path))
 
 
-def write_tuned_gains(controller: str, record: dict, out_dir: Path = Path("configs") / "tuned") -> Path:
+def write_tuned_gains(controller: str, record: dict, out_dir: Path = Path("runs") / "tuned") -> Path:
     """Write a tuned preset to ``out_dir/<controller>.yaml`` (relative to the working directory)."""
     path = Path(out_dir) / f"{controller}.yaml"
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w") as fh:
-        yaml.safe_dump(record, fh, sort_keys=False)
+        dump_yaml(record, fh, sort_keys=False)  # quoted where read_yaml would read text as a number
     return path

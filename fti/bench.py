@@ -28,6 +28,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
+from fti.provenance import record
 from fti_env.validation import ConfigError, as_int
 from fti_env.vector_env import ForceTrackingVectorEnv
 
@@ -109,7 +110,7 @@ def measure(scenario: str = "paper/fig6", n_steps: int = 2000, repeats: int = 7,
         "vector_env_steps_per_s": vec,
         "ratio_env": med["env"] / raw, "ratio_env_unwrapped": med["env_unwrapped"] / raw,
         "ratio_vector_env": ratio_vec, "best_vector_num_envs": int(best), "best_vector_ratio": ratio_vec[best],
-        "runs": rates,
+        "runs": rates, **record(),
     }
 
 
@@ -117,6 +118,8 @@ def format_report(r: dict) -> str:
     lines = [
         f"fti bench on {r['scenario']} ({r['substeps']} physics substeps per control step; "
         f"medians of {r['repeats']} interleaved runs; {r['cpu_count']} CPUs, load {r['load_average_1min']:.1f})",
+        f"  on {r['machine']['cpu_model']}, mujoco {r['versions']['mujoco']}, numpy {r['versions']['numpy']}, "
+        f"python {r['versions']['python']}",
         f"  raw physics  mj_step(m, d, {r['substeps']}), 1 thread: {r['raw_physics_steps_per_s']:9.0f} control steps/s",
         f"  env (gym.make, wrappers):     {r['env_steps_per_s']:9.0f} control steps/s   ratio {r['ratio_env']:.2f}",
         f"  env (unwrapped):              {r['env_unwrapped_steps_per_s']:9.0f} control steps/s   "
@@ -169,7 +172,8 @@ def measure_ppo(scenario: str = "random/train", n_envs=(1, 8, 64), rollout: int 
     med = {k: statistics.median(v) for k, v in rates.items()}
     base = med[str(n_envs[0])]
     return {"env_id": env_id, "scenario": scenario, "rollout": rollout, "updates": updates, "repeats": repeats,
-            "ppo_decisions_per_s": med, "ratio_to_first": {k: v / base for k, v in med.items()}, "runs": rates}
+            "ppo_decisions_per_s": med, "ratio_to_first": {k: v / base for k, v in med.items()}, "runs": rates,
+            **record()}
 
 
 def measure_training(config, algo: str = "ppo", n_envs=None, decisions: int = 4096, repeats: int = 3) -> dict:
@@ -240,7 +244,8 @@ def measure_training(config, algo: str = "ppo", n_envs=None, decisions: int = 40
             # per CPU second of this process (physics and torch on one thread unless fti.nthread): what a shared
             # machine's load distorts least
             "decisions_per_cpu_s": cpu, "cpu_ratio_to_n_envs_1": {k: v / cpu["1"] for k, v in cpu.items()},
-            "cpu_count": os.cpu_count(), "load_average_1min": os.getloadavg()[0], "runs": rates, "cpu_runs": cpu_rates}
+            "cpu_count": os.cpu_count(), "load_average_1min": os.getloadavg()[0], "runs": rates, "cpu_runs": cpu_rates,
+            **record()}
 
 
 #: the leaderboard's controllers of one suite (the Makefile's BASELINES and POLICIES)
@@ -272,6 +277,7 @@ def measure_eval(suites=("dev",), controllers=LEADERBOARD_CONTROLLERS, methods=L
         raise ConfigError("measure_eval: give at least one suite and one controller or method")
     from agents.policy_controller import TRAINED_DIR, method_runs
     from fti.cli_args import slug
+    from fti.stopping import run_command
 
     runs = {m: [str(r) for r in method_runs(TRAINED_DIR / m)] for m in methods}  # as --methods orders them
     fti = [sys.executable, "-m", "fti.cli", "eval"]
@@ -281,7 +287,7 @@ def measure_eval(suites=("dev",), controllers=LEADERBOARD_CONTROLLERS, methods=L
     def timed(commands) -> float:
         t0 = time.perf_counter()
         for cmd in commands:
-            subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+            run_command(cmd, stdout=subprocess.DEVNULL)  # a stop is passed on: the child stops its workers
         return time.perf_counter() - t0
 
     pool_s, batched_s, equal = [], [], True
@@ -311,7 +317,7 @@ def measure_eval(suites=("dev",), controllers=LEADERBOARD_CONTROLLERS, methods=L
     return {"suites": suites, "controllers": controllers, "methods": methods, "workers": workers, "rounds": rounds,
             "pool_s": pool_s, "batched_s": batched_s, "ratios": ratios, "median_ratio": statistics.median(ratios),
             "per_suite": per_suite, "results_equal": equal, "cpu_count": os.cpu_count(),
-            "load_average_1min": os.getloadavg()[0]}
+            "load_average_1min": os.getloadavg()[0], **record()}
 
 
 def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) -> dict:
@@ -419,7 +425,7 @@ def measure_backends(num_envs: int = 32, n_steps: int = 2000, repeats: int = 5) 
     return {"num_envs": n, "substeps": S, "repeats": repeats, "cpu_count": os.cpu_count(),
             "load_average_1min": os.getloadavg()[0], "control_steps_per_s": med,
             "ratio_to_raw": {k: v / med["raw_one_data"] for k, v in med.items()},
-            "mj_step_slowdown_with_python_thread": statistics.median(spin_ratio), "runs": rates}
+            "mj_step_slowdown_with_python_thread": statistics.median(spin_ratio), "runs": rates, **record()}
 
 
 # python -m fti.bench [ppo [ENV_ID]|train CONFIG [ALGO] [N ...] [--decisions K]|backends|

@@ -46,7 +46,7 @@ import platform
 import subprocess
 import tempfile
 import time
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, wait
 from importlib import metadata
 from pathlib import Path
 from queue import Empty
@@ -57,6 +57,7 @@ import numpy as np
 from fti.metrics import METRIC_NAMES, METRICS_VERSION, trace_metrics
 from fti.rollout import run_episode
 from fti.score import SCORE_VERSION, aggregate, episode_score, reference_rms_n
+from fti.stopping import WorkerPool, deferred
 from fti.suites import Suite, is_deterministic, suite_hash
 from fti_env.scenario import Scenario
 from fti_env.validation import ConfigError, as_int, choice
@@ -142,19 +143,19 @@ def run_jobs(jobs: list[tuple[str, dict, int]], workers: int = 1, progress: bool
     bar = tqdm(total=len(jobs), desc=desc, disable=not progress, unit="ep",
                bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.0f}/{total} episodes [{elapsed}<{remaining}]")
     records = []
-    if backend == "batched":
-        records = _run_batched_on(jobs, batch_size, bar, workers, templates)
-    elif workers > 1 and len(jobs) > 1:
-        # spawn, not fork: a forked child of a process that has loaded torch (learned policies) can deadlock
-        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-            for rec in pool.map(run_one, *zip(*jobs)):
-                records.append(rec)
+    with bar:  # closed on any exit: a stop's message starts on a line of its own
+        if backend == "batched":
+            records = _run_batched_on(jobs, batch_size, bar, workers, templates)
+        elif workers > 1 and len(jobs) > 1:
+            # spawn, not fork: a forked child of a process that has loaded torch (learned policies) can deadlock
+            with WorkerPool(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+                for rec in pool.map(run_one, *zip(*jobs)):
+                    records.append(rec)
+                    bar.update()
+        else:
+            for job in jobs:
+                records.append(run_one(*job))
                 bar.update()
-    else:
-        for job in jobs:
-            records.append(run_one(*job))
-            bar.update()
-    bar.close()
     return records
 
 
@@ -216,8 +217,7 @@ def _run_batched_on(jobs: list[tuple[str, dict, int]], batch_size: int, bar, wor
                 shown[p] += n
                 bar.update(n)
 
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_report_to,
-                             initargs=(queue,)) as pool:
+    with WorkerPool(max_workers=workers, mp_context=context, initializer=_report_to, initargs=(queue,)) as pool:
         futures = {pool.submit(_batched_part, [jobs[i] for i in part], batch_size, p): p
                    for p, part in enumerate(parts)}
         pending = set(futures)
@@ -351,8 +351,9 @@ def metric_summary(episodes: list[dict]) -> dict:
 
 def summarize(episodes: list[dict], runs: list[str]) -> dict:
     """The results' ``aggregate``: the score summary, the metric summary and, per training run, its headline."""
+    # the headline's CI resamples the training runs too (as whole runs): each episode's run goes with it
     score = aggregate([e["scenario"] for e in episodes], [e["score"] for e in episodes],
-                      [e["metrics"]["failed"] for e in episodes])
+                      [e["metrics"]["failed"] for e in episodes], [e["run"] for e in episodes])
     per_run = []
     for i, spec in enumerate(runs):
         eps = [e for e in episodes if e["run"] == i]
@@ -517,23 +518,23 @@ def episodes_csv(results: dict) -> str:
     return buf.getvalue()
 
 
-def _stage(path: Path, write) -> Path:
-    """Write to a temporary file beside ``path`` (mode 0644); returns its path."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            write(fh)
-        os.chmod(tmp, 0o644)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return Path(tmp)
+def _stage(staged: list[tuple[Path, Path]], path: Path, final: Path, write) -> None:
+    """Write a temporary file beside ``final`` (mode 0644; named after the results file ``path``) and record
+    it in ``staged`` as (temporary, final) from the moment it exists, so the caller's cleanup removes it
+    whatever stops the write."""
+    final.parent.mkdir(parents=True, exist_ok=True)
+    with deferred():  # a stop cannot fall between creating the file and recording it
+        fd, tmp = tempfile.mkstemp(dir=final.parent, prefix=f".{path.name}.", suffix=".tmp")
+        staged.append((Path(tmp), final))
+    with os.fdopen(fd, "wb") as fh:
+        write(fh)
+    os.chmod(tmp, 0o644)
 
 
 def write_results(results: dict, traces: list[dict] | None, path: str | Path) -> Path:
-    """Write the results JSON, its episodes CSV (and traces NPZ): all staged first, then moved into place,
-    the JSON last, so an interrupted write leaves no results file that points at missing or stale companions."""
+    """Write the results JSON, its episodes CSV (and traces NPZ): all staged first, then moved into place
+    together, the JSON last. An error or a stop (SIGINT, SIGTERM) while staging leaves the previous files as
+    they were and no temporary file; a stop during the moves takes effect after the last one."""
     path = Path(path)
     text = strict_json(results).encode()  # fails before anything is written
     table = episodes_csv(results).encode()
@@ -542,14 +543,16 @@ def write_results(results: dict, traces: list[dict] | None, path: str | Path) ->
         if traces is not None:
             arrays = {f"{i}/{k}": v for i, tr in enumerate(traces) for k, v in tr.items()}
             arrays[RESULTS_SHA256_KEY] = np.array(hashlib.sha256(text).hexdigest())
-            staged.append((_stage(path, lambda fh: np.savez_compressed(fh, **arrays)), sidecar(path, "traces.npz")))
-        staged.append((_stage(path, lambda fh: fh.write(table)), sidecar(path, "episodes.csv")))
-        staged.append((_stage(path, lambda fh: fh.write(text)), path))
-        for tmp, final in staged:
-            os.replace(tmp, final)
+            _stage(staged, path, sidecar(path, "traces.npz"), lambda fh: np.savez_compressed(fh, **arrays))
+        _stage(staged, path, sidecar(path, "episodes.csv"), lambda fh: fh.write(table))
+        _stage(staged, path, path, lambda fh: fh.write(text))
+        with deferred():  # all the new files in place, or (an error before the first move) all the old ones
+            for tmp, final in staged:
+                os.replace(tmp, final)
     finally:
-        for tmp, _ in staged:
-            tmp.unlink(missing_ok=True)
+        with deferred():
+            for tmp, _ in staged:
+                tmp.unlink(missing_ok=True)
     return path
 
 

@@ -4,7 +4,9 @@ Results are put together only if their suite content hashes are equal (the
 scenarios' configs, the seeds run, the score and metric versions:
 :func:`fti.suites.suite_hash`); anything else is refused with a message that
 names both files and both hashes. Results of the previous format (score v1,
-no hash) are refused.
+no hash) are refused. Every file is verified as it is read
+(:mod:`fti.results_check`): a file that does not hold together is refused,
+never ranked.
 
 Ranked by the headline (:mod:`fti.score`): the mean over scenarios of the
 seed-mean score with its 95 % bootstrap CI; beside it the failure rate with its
@@ -12,15 +14,30 @@ Wilson CI and the IQM. A learned method of several training runs shows the
 spread of the runs' headlines; a shipped pretrained policy is labelled so.
 Metric columns are the mean over scenarios of the seed-mean of the episodes
 that have a value, with the number of episodes that have none in brackets.
+
+**Differences you can trust** (:func:`versus_best_classical`): every row is
+paired by scenario with the suite's best classical law (the best-ranked row of
+kind ``controller``: not a policy, not a learned method) by
+:func:`fti.score.paired`: the mean score difference with its 95 % CI (a
+learned method's training runs resampled too) and the probability of
+improvement with its CI. A row whose difference CI contains 0 is marked
+**tied** (:func:`fti.score.tied`). Under each table, the suite's **minimum
+detectable difference** (95 %, 80 % power, :func:`fti.score.minimum_detectable_difference`):
+the median over the suite's other classical laws of their comparison's MDD
+against the best one; differences well below it are out of the suite's
+reach. :func:`write_profiles` draws each suite's performance profile (rliable:
+the fraction of runs x scenarios scoring above tau) beside the Markdown.
 """
 
 from __future__ import annotations
 
-import json
 from collections import defaultdict
 from pathlib import Path
 
-from fti.score import paired
+import numpy as np
+
+from fti import results_check
+from fti.score import paired, score_matrix
 from fti_env.validation import ConfigError
 
 COLUMNS = ("force_rmse", "tracking_error", "peak_force", "overshoot", "settling_time", "contact_loss_fraction",
@@ -30,77 +47,15 @@ HEADERS = ("force RMSE [N]", "tracking err [N]", "peak [N]", "overshoot [N]", "s
 KIND_LABELS = {"controller": "", "policy": "policy file", "pretrained": "shipped pretrained, selected on dev",
                "method": "all training runs"}
 SUITE_ORDER = ("paper", "dev", "test")
-_REQUIRED = ("format", "controller", "kind", "runs", "suite", "suite_version", "suite_hash", "score_version",
-             "metrics_version", "seeds", "aggregate", "episodes")
-
-
-def _no_constant(name: str):
-    raise ValueError(f"non-standard JSON constant {name}")
 
 
 def read_results(path: str | Path) -> dict:
-    """A results file, strictly parsed (a NaN or Infinity literal is an error); refuses other formats."""
-    path = Path(path)
-    try:
-        data = json.loads(path.read_text(), parse_constant=_no_constant)
-    except FileNotFoundError:
-        raise ConfigError(f"{path}: no such results file") from None
-    except (ValueError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"{path}: not a results JSON ({exc})") from None
-    if not isinstance(data, dict):
-        raise ConfigError(f"{path}: not an fti results file (not a JSON object)")
-    if data.get("format") == 1 or ("score_version" in data and "suite_hash" not in data):
-        raise ConfigError(f"{path}: results of score v{data.get('score_version')} (format 1, no suite hash); "
-                          f"re-run `fti eval` with this version")
-    missing = [k for k in _REQUIRED if k not in data]
-    if missing:
-        raise ConfigError(f"{path}: not an fti results file (missing {missing})")
-    _check_types(data, path)
+    """A results file, verified as it is read (:mod:`fti.results_check`: bounds, the published schema, the
+    suite's content hash and seeds, each episode's score and the aggregate recomputed from the episodes);
+    refuses other formats. The path read is kept as ``_path``."""
+    data = results_check.read_results(path)
     data["_path"] = str(path)
     return data
-
-
-_SCORE_KEYS = ("mean", "ci_low", "ci_high", "iqm", "failure_rate", "failure_ci_low", "failure_ci_high",
-               "n_scenarios", "n_episodes")
-
-
-def _check_types(data: dict, path: Path) -> None:
-    """The fields the leaderboard, compare and plot read, with their types (a hand-edited or truncated
-    file is a one-line error here, not a KeyError or a format error later)."""
-    def number(x) -> bool:
-        return isinstance(x, (int, float)) and not isinstance(x, bool)
-
-    def bad(field: str, what: str):
-        raise ConfigError(f"{path}: {field}: expected {what}")
-
-    for key in ("controller", "kind", "suite", "suite_hash"):
-        if not isinstance(data[key], str):
-            bad(key, "a string")
-    if not isinstance(data["seeds"], list) or not all(isinstance(v, int) and not isinstance(v, bool)
-                                                      for v in data["seeds"]):
-        bad("seeds", "a list of integers")
-    agg = data["aggregate"]
-    score = agg.get("score") if isinstance(agg, dict) else None
-    if not isinstance(score, dict):
-        bad("aggregate.score", "a mapping")
-    for key in _SCORE_KEYS:
-        if not number(score.get(key)):
-            bad(f"aggregate.score.{key}", f"a number, got {score.get(key)!r}")
-    metrics = agg.get("metrics")
-    if not isinstance(metrics, dict) or not all(
-            isinstance(m, dict) and (m.get("value") is None or number(m.get("value"))) and isinstance(m.get("n_missing"), int)
-            for m in metrics.values()):
-        bad("aggregate.metrics", "a mapping of {value: number or null, n_missing: integer}")
-    missing = [c for c in COLUMNS if c not in metrics]
-    if missing:
-        bad("aggregate.metrics", f"every column {list(COLUMNS)}, missing {missing}")
-    eps = data["episodes"]
-    if not isinstance(eps, list) or not eps:
-        bad("episodes", "a non-empty list")
-    for i, e in enumerate(eps):
-        if not (isinstance(e, dict) and isinstance(e.get("scenario"), str) and number(e.get("score"))
-                and isinstance(e.get("seed"), int) and isinstance(e.get("run"), int)):
-            bad(f"episodes[{i}]", "a mapping with scenario (string), seed and run (integers) and score (number)")
 
 
 def _check_same_hash(rs: list[dict]) -> None:
@@ -153,39 +108,139 @@ def _label(r: dict) -> str:
     return f"`{r['controller']}`" + (f" ({extra})" if extra else "")
 
 
-def markdown_table(results: list[dict]) -> str:
-    """One row per results file, ranked by the headline mean score."""
-    rows = sorted(results, key=lambda r: -r["aggregate"]["score"]["mean"])
-    head = ["rank", "controller", "score [95% CI]", "failed [95% CI]", "IQM", "scenarios / episodes", *HEADERS]
+def ranked(results: list[dict]) -> list[dict]:
+    """One suite's results, best headline mean first."""
+    return sorted(results, key=lambda r: -r["aggregate"]["score"]["mean"])
+
+
+def run_scores(r: dict) -> dict[str, list[float]]:
+    """{scenario: the row's score in each training run (the run's mean over the scenario's env seeds)}."""
+    eps = r["episodes"]
+    names = list(dict.fromkeys(e["scenario"] for e in eps))
+    m = score_matrix([e["scenario"] for e in eps], [e["score"] for e in eps], [e.get("run", 0) for e in eps])
+    return {name: [float(v) for v in m[:, j]] for j, name in enumerate(names)}
+
+
+def versus_best_classical(results: list[dict]) -> dict:
+    """One suite's rows against its best classical law: ``reference`` (its controller name, None without a
+    classical row), ``rows`` ({controller: :func:`fti.score.paired` of the row minus the reference}, the
+    reference itself left out) and ``minimum_detectable_difference`` (the median over the other classical rows'
+    comparisons; None with fewer than two classical rows)."""
+    classical = [r for r in ranked(results) if r["kind"] == "controller"]
+    if not classical:
+        return {"reference": None, "rows": {}, "minimum_detectable_difference": None}
+    ref = classical[0]
+    ref_scores = run_scores(ref)
+    rows = {r["controller"]: paired(run_scores(r), ref_scores) for r in results if r is not ref}
+    mdds = [rows[r["controller"]]["minimum_detectable_difference"] for r in classical[1:]]
+    return {"reference": ref["controller"], "rows": rows,
+            "minimum_detectable_difference": float(np.median(mdds)) if mdds else None}
+
+
+def _difference_cells(name: str, vs: dict) -> list[str]:
+    if name == vs["reference"]:
+        return ["reference", ""]
+    p = vs["rows"].get(name)
+    if p is None:
+        return ["n/a", "n/a"]
+    # two decimals: the differences that matter here are tenths of a point
+    diff = f"{p['mean_difference']:+.2f} [{p['ci_low']:+.2f}, {p['ci_high']:+.2f}]" + (" tied" if p["tied"] else "")
+    return [diff, f"{p['probability_of_improvement']:.2f} [{p['poi_ci_low']:.2f}, {p['poi_ci_high']:.2f}]"]
+
+
+def markdown_table(results: list[dict], vs: dict | None = None) -> str:
+    """One row per results file (of one suite), ranked by the headline mean score, each paired with the best
+    classical law (``vs``: :func:`versus_best_classical`, computed here when not given)."""
+    rows = ranked(results)
+    vs = versus_best_classical(results) if vs is None else vs
+    ref = f"`{vs['reference']}`" if vs["reference"] else "best classical"
+    head = ["rank", "controller", "score [95% CI]", f"vs {ref} [95% CI]", "P(better) [95% CI]", "failed [95% CI]",
+            "IQM", "scenarios / episodes", *HEADERS]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for i, r in enumerate(rows, 1):
         s = r["aggregate"]["score"]
         m = r["aggregate"]["metrics"]
         cells = [str(i), _label(r), f"{s['mean']:.1f} [{s['ci_low']:.1f}, {s['ci_high']:.1f}]",
+                 *_difference_cells(r["controller"], vs),
                  f"{100 * s['failure_rate']:.0f}% [{100 * s['failure_ci_low']:.0f}, {100 * s['failure_ci_high']:.0f}]",
                  f"{s['iqm']:.1f}", f"{s['n_scenarios']} / {s['n_episodes']}", *(_metric_cell(m[c]) for c in COLUMNS)]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
-def _by_scenario(r: dict) -> dict[str, list[float]]:
-    out: dict[str, list[float]] = defaultdict(list)
-    for e in r["episodes"]:
-        out[e["scenario"]].append(float(e["score"]))
-    return dict(out)
-
-
 def paired_comparison(a: dict, b: dict) -> dict:
     """A vs B by scenario (:func:`fti.score.paired`); refuses results of different suite content."""
     _check_same_hash([a, b])
-    sa, sb = _by_scenario(a), _by_scenario(b)
+    sa, sb = run_scores(a), run_scores(b)
     if set(sa) != set(sb):
         raise ConfigError(f"{a['_path']} and {b['_path']} were not run on the same scenarios")
     return {"suite": a["suite"], "suite_hash": a["suite_hash"], "a": a["controller"], "b": b["controller"],
             **paired(sa, sb)}
 
 
-def render(results: list[dict]) -> str:
+def mdd_line(suite_rows: list[dict], vs: dict) -> str:
+    """The sentence under a suite's table: its minimum detectable difference and the tie rule."""
+    n = suite_rows[0]["aggregate"]["score"]["n_scenarios"]
+    if vs["minimum_detectable_difference"] is None:
+        return f"Minimum detectable difference: n/a (fewer than two classical laws on this suite; {n} scenarios)."
+    n_other = sum(r["kind"] == "controller" for r in suite_rows) - 1
+    return (f"Minimum detectable difference (95 %, 80 % power, paired over the {n} scenarios): "
+            f"**{vs['minimum_detectable_difference']:.2f} points**, the median over the other {n_other} classical "
+            f"laws of (1.96 + 0.84) x the bootstrap SE of their paired difference against `{vs['reference']}`. "
+            f"*tied*: the difference's 95 % CI contains 0.")
+
+
+def profile_path(out: Path, suite: str) -> Path:
+    """Where :func:`write_profiles` puts a suite's figure: beside ``out``, ``<out stem>_profile_<suite>.png``
+    (the suite name made one safe file-name component: a custom suite's name may hold ``/`` and ``:``)."""
+    from fti.cli_args import slug
+
+    return out.with_name(f"{out.stem}_profile_{slug(suite)}.png")
+
+
+def write_profiles(results: list[dict], out: str | Path) -> dict[str, str]:
+    """A performance profile per suite (rliable: for each tau, the fraction of a row's runs x scenarios
+    scoring above tau; a fixed controller has one run), drawn with rliable's plot_utils beside ``out``;
+    returns {suite: the figure's file name}. The x axis spans the 5th percentile of all the suite's cells to
+    the highest, where the rows differ; no bands (sixteen rows would hide each other): the CIs are the table's."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from rliable import library as rly
+    from rliable import plot_utils
+
+    out = Path(out)
+    written = {}
+    for suite, rs in group_by_suite(results).items():
+        rows = [r for r in ranked(rs) if r["kind"] != "ceiling"]
+        cells = {r["controller"]: np.array(list(run_scores(r).values())).T for r in rows}  # runs x scenarios
+        pooled = np.concatenate([c.ravel() for c in cells.values()])
+        taus = np.linspace(np.percentile(pooled, 5), pooled.max(), 201)
+        profiles = {name: rly.score_distributions(c, taus) for name, c in cells.items()}
+        palette = plt.get_cmap("tab20")
+        colors = {name: palette(i % 20) for i, name in enumerate(cells)}
+        styles = {"controller": "solid", "method": "dotted"}
+        linestyles = {r["controller"]: styles.get(r["kind"], "dashed") for r in rows}
+        fig, ax = plt.subplots(figsize=(11, 5.5))
+        plot_utils.plot_performance_profiles(profiles, taus, ax=ax, colors=colors, linestyles=linestyles,
+                                             xlabel=r"score $\tau$",
+                                             ylabel=r"fraction of runs x scenarios with score $> \tau$")
+        ax.set_title(f"suite {suite}: performance profile (solid: classical, dashed: policy, dotted: learned "
+                     f"method)", fontsize=10)
+        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))  # beside the curves, not on them
+        fig.tight_layout()
+        path = profile_path(out, suite)
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written[suite] = path.name
+    return written
+
+
+def render(results: list[dict], figures: dict[str, str] | None = None) -> str:
+    """The Markdown of every suite: heading, table, minimum detectable difference and (``figures``: {suite:
+    file name}, from :func:`write_profiles`) its performance-profile figure."""
+    figures = figures or {}
     out = []
     groups = group_by_suite(results)
     order = sorted(groups, key=lambda s: (SUITE_ORDER.index(s) if s in SUITE_ORDER else len(SUITE_ORDER), s))
@@ -195,5 +250,9 @@ def render(results: list[dict]) -> str:
         out.append(f"### Suite `{suite}` (v{v['suite_version']}, hash `{v['suite_hash']}`, score v{v['score_version']}, "
                    f"metrics v{v['metrics_version']}, seeds {v['seeds']}; {v['aggregate']['score']['n_scenarios']} "
                    f"scenarios)\n")
-        out.append(markdown_table(rs) + "\n")
+        vs = versus_best_classical(rs)
+        out.append(markdown_table(rs, vs) + "\n")
+        out.append(mdd_line(rs, vs) + "\n")
+        if suite in figures:
+            out.append(f"![performance profile of suite {suite}]({figures[suite]})\n")
     return "\n".join(out)

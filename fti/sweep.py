@@ -15,7 +15,10 @@ its trace to ``<jsonl>.traces/<j>.npz``; so an interrupted shard, run again with
 arguments, skips what it finished (a torn last line is dropped) and runs the rest. The merge
 checks that every shard holds the same plan and every job of it is there exactly once with its key, and builds the results
 with :func:`fti.evaluation.evaluate` itself, so they equal an unsharded run's but for the commit, the wall
-time, the date and the worker count (``tests/test_sweep.py``).
+time, the date and the worker count (``tests/test_sweep.py``). Every line is verified as it is read
+(:mod:`fti.results_check`: strict JSON within bounds, the schema's shard lines, a key that is its record's);
+the merge also recomputes each record's score from its ``force_rmse`` and its scenario in the plan, and
+refuses a plan that names a shipped suite without holding its scenarios.
 
 ``--executor ray`` runs the shard's episodes as Ray tasks (the optional extra ``pip install
 "fti[ray]"``): on the cluster named by ``RAY_ADDRESS`` (``ray start --head`` on the head node,
@@ -32,6 +35,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fti import results_check
+from fti.score import reference_rms_n
 from fti.suites import Suite
 from fti_env.scenario import Scenario
 from fti_env.validation import ConfigError, choice
@@ -100,28 +105,29 @@ def _read(path: Path, repair: bool = False) -> tuple[dict | None, dict[int, dict
     out: dict[int, dict] = {}
     if not path.is_file():
         return None, out
-    lines = path.read_text().splitlines(keepends=True)
+    lines = results_check.read_text(path, "shard").splitlines(keepends=True)
     header = None
     good = 0
     for n, line in enumerate(lines):
-        try:
-            entry = json.loads(line)
-        except json.JSONDecodeError:
+        where = f"{path}: line {n + 1}"
+        try:  # strict JSON, nesting bounded, numbers finite
+            entry = results_check.loads(line, where)
+        except results_check.NotJSON:
             if n == len(lines) - 1:  # torn tail: a resumed shard cuts it so the next line starts clean
                 if repair:
                     with open(path, "r+") as fh:
                         fh.truncate(good)
                 break
-            raise ConfigError(f"{path}: line {n + 1} is not JSON") from None
-        if n == 0 and isinstance(entry, dict) and set(entry) == {"plan"}:
+            raise
+        if n == 0 and isinstance(entry, dict) and "plan" in entry:
+            results_check.check_shard_header(entry, where)
             header = entry["plan"]
             good += len(line.encode())
             continue
-        try:
-            job = int(entry["job"])
-            entry["key"]
-        except (KeyError, TypeError, ValueError):
-            raise ConfigError(f"{path}: line {n + 1}: not a shard line (no integer 'job' and its 'key')") from None
+        results_check.check_shard_line(entry, where)  # its schema; its key is its record's
+        job = entry["job"]
+        if job in out and out[job] != entry:
+            raise ConfigError(f"{where}: job {job} is on an earlier line with another record")
         out[job] = entry
         good += len(line.encode())
     if out and header is None:
@@ -139,6 +145,7 @@ def run_shard(plan: Plan, path, shard: str = "0/1", executor: str = "local", wor
     from tqdm import tqdm
 
     from fti.evaluation import run_one
+    from fti.stopping import WorkerPool, deferred, reclaim
 
     i, n = parse_shard(shard)
     executor = choice("--executor", executor, EXECUTORS)
@@ -154,11 +161,13 @@ def run_shard(plan: Plan, path, shard: str = "0/1", executor: str = "local", wor
                               " (another controller, suite or seeds)")
     todo = [j for j in range(len(jobs)) if j % n == i and j not in done]
     ray = _ray(workers) if executor == "ray" and todo else None  # before anything is written
+    if ray is not None:
+        reclaim()  # ray.init replaces the SIGINT / SIGTERM handlers: a stop must still end the run cleanly
     path.parent.mkdir(parents=True, exist_ok=True)
     if traces:
         _trace_dir(path).mkdir(parents=True, exist_ok=True)
     bar = tqdm(total=len(todo), disable=not progress, unit="ep", desc=f"shard {i}/{n}")
-    with open(path, "a") as fh:
+    with bar, open(path, "a") as fh:  # the bar closed on a stop too: its message starts on a line of its own
         if header is None:
             fh.seek(0)
             fh.truncate()  # a torn header: start clean
@@ -167,13 +176,18 @@ def run_shard(plan: Plan, path, shard: str = "0/1", executor: str = "local", wor
 
         def write(j: int, record: dict) -> None:
             trace = record.pop("trace")
-            if traces:
-                tmp = _trace_dir(path) / f"{j}.tmp.npz"
-                np.savez_compressed(tmp, **trace)
-                os.replace(tmp, _trace_dir(path) / f"{j}.npz")
-            fh.write(json.dumps({"job": j, "key": _key(jobs[j]), "record": record}, allow_nan=False) + "\n")
-            fh.flush()
-            os.fsync(fh.fileno())
+            with deferred():  # a stop (SIGINT, SIGTERM) waits until this episode is written whole
+                if traces:
+                    tmp = _trace_dir(path) / f"{j}.tmp.npz"
+                    try:
+                        np.savez_compressed(tmp, **trace)
+                        os.replace(tmp, _trace_dir(path) / f"{j}.npz")
+                    except BaseException:
+                        tmp.unlink(missing_ok=True)
+                        raise
+                fh.write(json.dumps({"job": j, "key": _key(jobs[j]), "record": record}, allow_nan=False) + "\n")
+                fh.flush()
+                os.fsync(fh.fileno())
             bar.update()
 
         if ray is not None:
@@ -185,9 +199,9 @@ def run_shard(plan: Plan, path, shard: str = "0/1", executor: str = "local", wor
                     write(pending.pop(ref), ray.get(ref))
         elif workers > 1 and len(todo) > 1:
             import multiprocessing
-            from concurrent.futures import ProcessPoolExecutor, as_completed
+            from concurrent.futures import as_completed
 
-            with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+            with WorkerPool(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
                 futures = {pool.submit(run_one, *jobs[j]): j for j in todo}
                 for fut in as_completed(futures):
                     write(futures[fut], fut.result())
@@ -255,7 +269,9 @@ def read_plan(paths) -> Plan:
             first = (p, header)
         elif header != first[1]:
             raise ConfigError(f"merge: {p} and {first[0]} are shards of different plans (controller, suite or seeds)")
-    return Plan.from_json(first[1], str(first[0]))
+    plan = Plan.from_json(first[1], str(first[0]))
+    results_check.check_plan_suite(plan, f"{first[0]}: line 1")  # a shipped suite's name holds its scenarios
+    return plan
 
 
 def merged_runner(paths):
@@ -281,10 +297,16 @@ def merged_runner(paths):
         if extra:
             raise ConfigError(f"merge: jobs {extra[:10]} are not in this plan (another suite or seeds?)")
         records = []
+        f_d_rms: dict[str, float] = {}  # RMS(f_d) of each scenario of the plan, the score's normaliser
         for j in range(len(jobs)):
             p, entry = entries[j]
             if entry["key"] != _key(jobs[j]):
                 raise ConfigError(f"merge: {p} job {j} is {entry['key']}, not this plan's {_key(jobs[j])}")
+            cfg = jobs[j][1]
+            if cfg["name"] not in f_d_rms:
+                f_d_rms[cfg["name"]] = reference_rms_n(Scenario.from_config(cfg))
+            # the score is recomputed from the record's force_rmse (an edited score is refused)
+            results_check.check_record_score(entry["record"], f_d_rms[cfg["name"]], f"{p}: job {j}: record")
             rec = dict(entry["record"])
             npz = _trace_dir(p) / f"{j}.npz"
             rec["trace"] = dict(np.load(npz)) if npz.is_file() else None

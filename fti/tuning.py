@@ -9,7 +9,9 @@ scrambled Latin hypercube (``scipy.stats.qmc``, the same seed) over the
 controller's ``SEARCH_SPACE`` (log or linear per gain), always including the
 default preset, then ``refine_rounds`` rounds of ``n_refine`` Latin-hypercube
 points in a box around the best so far, half as wide each round. The best
-gains and the search record go to ``configs/tuned/<controller>.yaml``.
+gains and the search record go to ``<out-dir>/<controller>.yaml``: by default
+``runs/tuned/``; ``make tune`` replaces the shipped ``configs/tuned/`` with
+``--out-dir configs/tuned --force``.
 """
 
 from __future__ import annotations
@@ -17,13 +19,13 @@ from __future__ import annotations
 import math
 import multiprocessing
 from pathlib import Path
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 from scipy.stats import qmc
 
 from baselines.registry import CONTROLLERS
 from baselines.tuned_gains import write_tuned_gains
+from fti.stopping import WorkerPool
 from fti_env.validation import ConfigError
 
 TUNING_FAMILY = "random/train"
@@ -62,8 +64,9 @@ def _to_gains(space: dict, unit: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> 
 
 def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds: int = 2, n_refine: int = 12,
          seed: int = 42, workers: int = 1, progress: bool = True,
-         out_dir: Path = Path("configs") / "tuned") -> dict:
-    """Run the search; returns the record written to ``out_dir/<name>.yaml``."""
+         out_dir: Path = Path("runs") / "tuned") -> dict:
+    """Run the search; returns the record written to ``out_dir/<name>.yaml`` (by default under the working
+    directory's ``runs/``: the shipped presets ``configs/tuned/`` are replaced only on purpose)."""
     from tqdm import tqdm
 
     from fti.score import SCORE_VERSION, aggregate
@@ -75,18 +78,17 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
     space = cls.SEARCH_SPACE
     base = cls.PRESETS["paper" if "paper" in cls.PRESETS else "default"].to_dict()
     scenarios = _search_set(n_scenarios, seed)
-    pool = (ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+    pool = (WorkerPool(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
             if workers > 1 else None)
     mapper = pool.map if pool else map
 
     def run_all(gain_sets: list[dict], desc: str) -> list[list[dict]]:
         jobs = [(g, sc) for g in gain_sets for sc in scenarios]
         out = []
-        bar = tqdm(total=len(jobs), desc=desc, disable=not progress, unit="ep")
-        for r in mapper(_episode, [name] * len(jobs), [j[0] for j in jobs], [j[1] for j in jobs]):
-            out.append(r)
-            bar.update()
-        bar.close()
+        with tqdm(total=len(jobs), desc=desc, disable=not progress, unit="ep") as bar:  # closed on a stop too
+            for r in mapper(_episode, [name] * len(jobs), [j[0] for j in jobs], [j[1] for j in jobs]):
+                out.append(r)
+                bar.update()
         return [out[i * len(scenarios):(i + 1) * len(scenarios)] for i in range(len(gain_sets))]
 
     try:
@@ -112,6 +114,10 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
             for gains, res in zip(cands, run_all(cands, f"refine {r + 1}/{refine_rounds}")):
                 evaluated.append((gains, score(res)))
             width = width / 2
+    except BaseException:
+        if pool:  # a stop (SIGINT, SIGTERM) or a failure: the workers end now, not after every episode submitted
+            pool.stop()
+        raise
     finally:
         if pool:
             pool.shutdown()

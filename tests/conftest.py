@@ -1,5 +1,7 @@
+import contextlib
 import copy
 import os
+import re
 
 os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering
 
@@ -31,6 +33,70 @@ def short_scenario(name: str, duration_s: float, **changes):
     return Scenario.from_config(cfg)
 
 
+def out_of_date(env_id: str) -> bool:
+    """Whether a newer version of ``env_id`` is registered: Gymnasium warns "out of date" when it is made."""
+    from gymnasium.envs.registration import find_highest_version, parse_env_id
+
+    ns, name, version = parse_env_id(env_id)
+    return version is not None and version < find_highest_version(ns, name)
+
+
+@contextlib.contextmanager
+def making(env_id: str):
+    """Around code that makes ``env_id`` (``gym.make``, ``gym.make_vec``, a training run): where the id is an
+    old, frozen version (the tests of the frozen envs the shipped policies run on make them on purpose),
+    Gymnasium's "out of date" warning is expected, so the test run shows none; else nothing is expected."""
+    if out_of_date(env_id):
+        with pytest.warns(DeprecationWarning, match=f"{re.escape(env_id)} is out of date"):
+            yield
+    else:
+        yield
+
+
 @pytest.fixture
 def fig6_dict():
     return scenario_dict("paper/fig6")
+
+
+# ---- real results files, made once per session and shared (tests/test_results_check.py, test_bad_input.py,
+# test_cli_errors.py): a test of a bad file starts from one of these, edited to hold the one defect it tests
+
+
+def shard_suite():
+    """A suite of two short scenarios (fig6 noisy: seeds 0, 1; fig9 deterministic: seed 0 alone)."""
+    from fti.suites import Suite
+
+    scs = [short_scenario("paper/fig6", 0.3, sensor={"noise_std_n": 0.3, "lowpass_hz": 200.0}),
+           short_scenario("paper/fig9", 0.4)]
+    return Suite(name="shard-test", version=1, scenarios=tuple(scs), seeds=(0, 1))
+
+
+@pytest.fixture(scope="session")
+def custom_file(tmp_path_factory):
+    """``fti eval --scenario A B --seeds 0 1``: a suite that is not shipped (its scenarios are not known)."""
+    import yaml
+
+    from fti.cli import main
+
+    folder = tmp_path_factory.mktemp("custom")
+    files = []
+    for name, sc in (("a", short_scenario("paper/fig9", 0.4)),
+                     ("b", short_scenario("paper/fig6", 0.3, sensor={"noise_std_n": 0.5, "lowpass_hz": 200.0}))):
+        files.append(folder / f"{name}.yaml")
+        files[-1].write_text(yaml.safe_dump(sc.to_config()))
+    path = folder / "custom.json"
+    assert main(["eval", "lee_buss:tuned", "--scenario", *map(str, files), "--seeds", "0", "1", "--quiet",
+                 "--no-traces", "--out", str(path)]) == 0
+    return path
+
+
+@pytest.fixture(scope="session")
+def shard_file(tmp_path_factory):
+    """One shard (0/1) of a short plan: 3 episodes (fig9 is deterministic), without traces."""
+    from fti.sweep import Plan, run_shard
+
+    path = tmp_path_factory.mktemp("shard") / "s.jsonl"
+    suite = shard_suite()
+    run_shard(Plan(runs=("lee_buss:tuned",), label=None, suite=suite, seeds=suite.seeds), path, "0/1",
+              traces=False)
+    return path

@@ -97,7 +97,7 @@ def test_bad_actions(action, match):
 @pytest.mark.parametrize("kwargs, match", [
     ({"x_dc_scale_m": 0.0}, r"x_dc_scale_m: must be > 0"),
     ({"de_f_cutoff_hz": -1.0}, r"de_f_cutoff_hz: must be > 0"),
-    ({"render_mode": "depth_array"}, r"render_mode: 'depth_array' is not one of"),
+    ({"render_mode": "rgbd_tuple"}, r"render_mode: 'rgbd_tuple' is not one of"),
     ({"width": 0}, r"width: must be >= 16"),
     ({"height": "tall"}, r"height: expected an integer"),
 ])
@@ -128,18 +128,12 @@ def test_bad_family_file(tmp_path):
 
 # ---- the harness's CLI and results files (fti eval / leaderboard / compare)
 
-def _results_file(tmp_path, name, **changes):
-    import json
-
-    from fti.leaderboard import COLUMNS
-
-    data = {"format": 2, "controller": name, "kind": "controller", "runs": [name], "suite": "paper",
-            "suite_version": 1, "suite_hash": "aaaa", "score_version": "2", "metrics_version": "2", "seeds": [0],
-            "aggregate": {"score": {k: 1 for k in ("mean", "ci_low", "ci_high", "iqm", "failure_rate", "failure_ci_low",
-                                                   "failure_ci_high", "n_scenarios", "n_episodes")},
-                          "metrics": {c: {"value": 1.0, "n_missing": 0} for c in COLUMNS}},
-            "episodes": [{"scenario": "s", "seed": 0, "run": 0, "score": 1.0}]}
-    data.update(changes)
+def _results_file(tmp_path, source, name, edit=None):
+    """A copy of the real results file ``source`` (a session fixture of conftest.py) as ``name``.json, edited
+    in place by ``edit(data)`` to hold the one defect under test."""
+    data = json.loads(Path(source).read_text())
+    if edit is not None:
+        edit(data)
     path = tmp_path / f"{name}.json"
     path.write_text(json.dumps(data))
     return str(path)
@@ -161,23 +155,39 @@ def test_bad_eval_arguments_exit_2_with_one_line(argv, match, capsys):
     assert "\n" not in err and re.search(match, err)
 
 
-def test_leaderboard_and_compare_refuse_bad_results(tmp_path, capsys):
+def test_leaderboard_and_compare_refuse_bad_results(custom_file, tmp_path, capsys):
     from fti.cli import main
 
-    old = _results_file(tmp_path, "old", format=1, score_version="1")
-    nan = tmp_path / "nan.json"
-    nan.write_text('{"format": 2, "score": NaN}')
-    a = _results_file(tmp_path, "a")
-    b = _results_file(tmp_path, "b", suite_hash="bbbb")
-    hole = _results_file(tmp_path, "hole")
-    data = json.loads(Path(hole).read_text())
-    del data["aggregate"]["metrics"]["force_rmse"]
-    Path(hole).write_text(json.dumps(data))
-    for argv, match in ((["leaderboard", old], "score v1"), (["leaderboard", hole], r"missing \['force_rmse'\]"), (["leaderboard", str(nan)], "not a results JSON"),
-                        (["leaderboard", str(tmp_path / "none.json")], "no such results file"),
-                        (["compare", a, b], "hash aaaa .* hash bbbb"),
-                        (["leaderboard", a, b], "hash aaaa .* hash bbbb")):
-        assert main(argv) == 2
+    def old_format(d):  # a results file of score v1, as fti wrote it before the suite hash
+        d.update(format=1, score_version="1")
+        del d["suite_hash"]
+
+    def nan_literal(d):
+        d["aggregate"]["score"]["mean"] = "NAN"
+
+    hash_a = json.loads(custom_file.read_text())["suite_hash"]
+    hash_b = "b" * 16 if hash_a != "b" * 16 else "c" * 16  # the same suite name, other content
+    old = _results_file(tmp_path, custom_file, "old", old_format)
+    hole = _results_file(tmp_path, custom_file, "hole", lambda d: d["aggregate"]["metrics"].pop("force_rmse"))
+    nan = Path(_results_file(tmp_path, custom_file, "nan", nan_literal))
+    nan.write_text(nan.read_text().replace('"NAN"', "NaN"))
+    a = _results_file(tmp_path, custom_file, "a")
+    b = _results_file(tmp_path, custom_file, "b", lambda d: d.update(suite_hash=hash_b))
+    for alone in (a, b):  # each file of the pair is valid on its own: only putting them together is refused
+        assert main(["leaderboard", alone]) == 0
+    pair = rf"refusing to put together results of different suite content: {re.escape(a)} has suite .* hash " \
+           rf"{hash_a} .* but {re.escape(b)} has suite .* hash {hash_b} "
+    for argv, match in ((["leaderboard", old], rf"{re.escape(old)}: results of score v1 \(format 1, no suite hash\)"),
+                        (["leaderboard", hole],
+                         rf"{re.escape(hole)}: aggregate\.metrics: 'force_rmse' is a required property"),
+                        (["leaderboard", str(nan)],
+                         rf"{re.escape(str(nan))}: not a results JSON \(non-standard JSON constant NaN\)"),
+                        (["leaderboard", str(tmp_path / "none.json")],
+                         rf"{re.escape(str(tmp_path / 'none.json'))}: no such results file"),
+                        (["compare", a, b], pair),
+                        (["leaderboard", a, b], pair)):
+        capsys.readouterr()
+        assert main(argv) == 2, argv
         err = capsys.readouterr().err.strip()
         assert "\n" not in err and re.search(match, err), (argv, err)
 
@@ -204,11 +214,18 @@ def test_other_commands_check_their_numbers_first(argv, match, capsys, tmp_path,
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
 
 
-def test_merge_refuses_a_line_that_is_not_a_shard_entry(tmp_path, capsys):
+def test_merge_refuses_a_line_that_is_not_a_shard_entry(shard_file, tmp_path, capsys):
     from fti.cli import main
 
+    lines = shard_file.read_text().splitlines()
+    entry = json.loads(lines[1])  # the first episode line after the plan header
+    del entry["job"]  # without its job index it is not a shard entry
+    lines[1] = json.dumps(entry)
     bad = tmp_path / "b.jsonl"
-    bad.write_text('{"bad": 1}\n')
-    assert main(["merge", str(bad), "--out", str(tmp_path / "m.json")]) == 2
-    assert re.search(r"line 1: not a shard line", capsys.readouterr().err)
+    bad.write_text("".join(f"{line}\n" for line in lines))
+    capsys.readouterr()
+    assert main(["merge", str(bad), "--out", str(tmp_path / "m.json"), "--no-traces"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and re.search(
+        rf"{re.escape(str(bad))}: line 2: \(the top level\): 'job' is a required property", err), err
     assert not (tmp_path / "m.json").exists()

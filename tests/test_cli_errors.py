@@ -184,22 +184,19 @@ def test_non_utf8_scenario_is_one_line(tmp_path, capsys):
     _fails(["eval", "pure_impedance:paper", "--scenario", str(path), "--quiet"], r"not UTF-8 text", capsys)
 
 
-@pytest.mark.parametrize("changes, match", [
-    ({"aggregate": {"metrics": {}}}, r"aggregate\.score: expected a mapping"),
-    ({"aggregate": {"score": {"mean": 1.0}, "metrics": {}}}, r"aggregate\.score\.ci_low: expected a number, got None"),
-    ("iqm", r"aggregate\.score\.iqm: expected a number, got 'high'"),
-    ({"episodes": [{"scenario": "short", "seed": 0, "run": 0, "score": "1"}]}, r"episodes\[0\]: expected a mapping"),
-    ({"seeds": ["0"]}, r"seeds: expected a list of integers"),
-])
-def test_malformed_results_are_one_line(tmp_path, short_scenario, changes, match, capsys):
-    """Issue 11.10: a results file missing aggregate.score or with a string IQM was a traceback."""
+@pytest.mark.parametrize("edit, match", [
+    (lambda d: d["aggregate"].pop("score"), r"aggregate: 'score' is a required property"),
+    (lambda d: d["aggregate"]["score"].pop("ci_low"), r"aggregate\.score: 'ci_low' is a required property"),
+    (lambda d: d["aggregate"]["score"].update(iqm="high"), r"aggregate\.score\.iqm: expected number, got 'high'"),
+    (lambda d: d["episodes"][0].update(score="1"), r"episodes\[0\]\.score: expected number, got '1'"),
+    (lambda d: d["seeds"].__setitem__(0, "0"), r"seeds\[0\]: expected integer, got '0'"),
+], ids=["no-aggregate.score", "no-ci_low", "string-iqm", "string-episode-score", "string-seed"])
+def test_malformed_results_are_one_line(tmp_path, custom_file, edit, match, capsys):
+    """Issue 11.10: a results file missing aggregate.score or with a string IQM was a traceback. Each case is
+    the real results file of an ``fti eval --scenario`` run (conftest.py) with the one defect."""
     out = tmp_path / "r.json"
-    assert main(["eval", "pure_impedance:paper", "--scenario", short_scenario, "--quiet", "--out", str(out)]) == 0
-    data = json.loads(out.read_text())
-    if changes == "iqm":
-        data["aggregate"]["score"]["iqm"] = "high"
-    else:
-        data.update(changes)
+    data = json.loads(custom_file.read_text())
+    edit(data)
     out.write_text(json.dumps(data))
     capsys.readouterr()
     for argv in (["leaderboard", str(out)], ["compare", str(out), str(out)], ["plot", str(out), "--out",
