@@ -27,16 +27,53 @@ def save_figure(fig, path: str | Path) -> Path:
     return path
 
 
-def plot_episode(traces: dict, path: str | Path, title: str = "") -> Path:
-    """``traces``: {label: Trace} of the same scenario; writes a PNG and returns its path."""
+def scenario_lines(scenario) -> dict[str, np.ndarray]:
+    """The scenario's own reference lines on its control grid t_k = k / control_hz over the whole episode:
+    the wall surface x_e(s(t)) along the planned motion and the desired force f_d(t) (SI units)."""
+    t = np.arange(scenario.n_control_steps + 1) / scenario.control_hz
+    s = np.array([scenario.motion(float(tk))[0] for tk in t])
+    x_e = np.array([scenario.wall.surface_m(float(sk)) for sk in s])
+    f_d = np.array([scenario.force(float(tk)) for tk in t])
+    return {"t_s": t, "x_e_m": x_e, "f_d_n": f_d}
+
+
+def _span(values: list[np.ndarray], pad: float, min_span: float) -> tuple[float, float]:
+    """(low, high) holding every finite value with ``pad`` on each side, at least ``min_span`` wide."""
+    finite = np.concatenate([v[np.isfinite(v)] for v in values])
+    lo, hi = float(finite.min()) - pad, float(finite.max()) + pad
+    if hi - lo < min_span:
+        mid = 0.5 * (lo + hi)
+        lo, hi = mid - 0.5 * min_span, mid + 0.5 * min_span
+    return lo, hi
+
+
+def plot_episode(traces: dict, path: str | Path, title: str = "", scenario=None) -> Path:
+    """``traces``: {label: Trace} of the same scenario; writes a PNG and returns its path.
+
+    The wall x_e and f_d are drawn from ``scenario`` (else from the first trace's ``spec``) over the whole
+    episode, so they do not stop where a trace that failed early stops; without a scenario they come from
+    the longest trace. The time axis spans the episode; the position and force axes hold the reference lines
+    and every trace that ran the whole episode (a trace that ended early, whose last samples are the failure,
+    may leave them)."""
+    if scenario is None:
+        scenario = next((tr.spec for tr in traces.values() if tr.spec is not None), None)
+    longest = max(traces.values(), key=lambda tr: tr["t_s"].size)
+    if scenario is not None:
+        ref = scenario_lines(scenario)
+        x_d, where = scenario.x_d_m, "along the planned motion"
+    else:
+        ref = {k: longest[k] for k in ("t_s", "x_e_m", "f_d_n")}
+        x_d, where = longest.x_d_m, "at the tool, longest trace"
+    t_end = max([float(ref["t_s"][-1])] + [float(tr["t_s"][-1]) for tr in traces.values()])
+    full = [tr for tr in traces.values() if float(tr["t_s"][-1]) >= t_end - 1e-9]
+
     has_k = any("ctrl_k_t_n_per_m" in tr.signals for tr in traces.values())
     fig, axes = plt.subplots(2 if has_k else 1, 2, figsize=(11, 6.5 if has_k else 3.8), squeeze=False)
     ax_pos, ax_f = axes[0]
-    first = next(iter(traces.values()))
-    t0 = first["t_s"]
-    ax_pos.plot(t0, first["x_e_m"] * 1e3, "k:", lw=1.2, label="x_e (wall at the tool)")
-    ax_pos.axhline(first.x_d_m * 1e3, color="k", ls="--", lw=1.0, label="x_d")
-    ax_f.plot(t0, first["f_d_n"], "k--", lw=1.0, label="f_d")
+    # the reference lines on top of the traces (a chattering trace would hide them)
+    ax_pos.plot(ref["t_s"], ref["x_e_m"] * 1e3, "k:", lw=1.2, zorder=3, label=f"x_e (wall {where})")
+    ax_pos.axhline(x_d * 1e3, color="k", ls="--", lw=1.0, zorder=3, label="x_d")
+    ax_f.plot(ref["t_s"], ref["f_d_n"], "k--", lw=1.0, zorder=3, label="f_d")
     for label, tr in traces.items():
         t = tr["t_s"]
         line, = ax_pos.plot(t, tr["x_c_m"] * 1e3, lw=0.9, alpha=0.6, label=f"x_c {label}")
@@ -45,11 +82,15 @@ def plot_episode(traces: dict, path: str | Path, title: str = "") -> Path:
         ax_f.plot(t, tr["f_true_n"], lw=1.3, color=line.get_color(), label=f"f {label}{end}")
     ax_pos.set(xlabel="t [s]", ylabel="position along the wall normal [mm]", title="position tracking")
     ax_f.set(xlabel="t [s]", ylabel="contact force [N]", title="contact force")
-    fmax = max(np.nanmax(first["f_d_n"]) * 1.6, 1.0)
-    ax_f.set_ylim(-0.05 * fmax, fmax)
-    lo = min(np.nanmin(first["x_e_m"]), first.x_d_m) * 1e3 - 15
-    ax_pos.set_ylim(lo, lo + 60)
-    ax_pos.legend(fontsize=7, loc="best")
+    # force: 0, f_d with 60 % headroom (the paper's view), and every full-length trace
+    f_max = float(np.nanmax(ref["f_d_n"]))
+    lo, hi = _span([np.array([0.0, 1.6 * f_max])] + [tr["f_true_n"] for tr in full], 0.0, 1.0)
+    ax_f.set_ylim(lo - 0.05 * (hi - lo), hi)
+    # position: the wall, x_d and every full-length trace's tool position, 10 mm around them, 60 mm at least,
+    # in the lower 70 % of the panel (the legend above)
+    lo, hi = _span([ref["x_e_m"] * 1e3, np.array([x_d * 1e3])] + [tr["x_m"] * 1e3 for tr in full], 10.0, 60.0)
+    ax_pos.set_ylim(lo, lo + (hi - lo) / 0.7)
+    ax_pos.legend(fontsize=7, loc="upper right", ncol=2)
     ax_f.legend(fontsize=7, loc="best")
     if has_k:
         ax_k, ax_e = axes[1]
@@ -62,7 +103,10 @@ def plot_episode(traces: dict, path: str | Path, title: str = "") -> Path:
         ax_e.set(xlabel="t [s]", ylabel="e_f [N]", title="force error e_f = f_d - f")
         ax_e.set_yscale("symlog", linthresh=0.1)
         ax_k.legend(fontsize=7)
-    fig.suptitle(title or first.scenario)
+    t0 = float(ref["t_s"][0])
+    for ax in axes.flat:
+        ax.set_xlim(t0 - 0.02 * (t_end - t0), t_end + 0.02 * (t_end - t0))
+    fig.suptitle(title or (scenario.name if scenario is not None else longest.scenario))
     return save_figure(fig, path)
 
 
@@ -123,6 +167,22 @@ def plot_metric_chart(results: list[dict], path: str | Path, title: str = "") ->
     return save_figure(fig, path)
 
 
+def suite_scenarios(result: dict) -> dict:
+    """{scenario name: Scenario} of the shipped suite a results file was run on, when that suite's content
+    hash is the file's (the same scenarios and seeds); {} otherwise (a suite file elsewhere, or changed since),
+    and the figures then take the wall and f_d from the traces."""
+    from fti.suites import load_suite, suite_hash
+    from fti_env.validation import ConfigError
+
+    try:
+        suite = load_suite(result["suite"])
+    except ConfigError:
+        return {}
+    if suite_hash(suite.scenarios, result["seeds"]) != result["suite_hash"]:
+        return {}
+    return {sc.name: sc for sc in suite.scenarios}
+
+
 def plot_results(result_paths: list[str | Path], out: Path, max_scenarios: int = 12) -> list[Path]:
     """Episode figures (first seed, first run, every controller overlaid) and a metric chart from results
     files of one suite."""
@@ -136,6 +196,7 @@ def plot_results(result_paths: list[str | Path], out: Path, max_scenarios: int =
         from fti_env.validation import ConfigError
 
         raise ConfigError(f"fti plot: give results of one suite, got {sorted(groups)}")
+    specs = suite_scenarios(results[0])
     by_scenario: dict[str, dict] = {}
     for r in results:
         for ep, tr in zip(r["episodes"], load_traces(r["_path"])):
@@ -144,7 +205,7 @@ def plot_results(result_paths: list[str | Path], out: Path, max_scenarios: int =
             x_d = float(tr["x_c_m"][0] + tr["x_dc_m"][0])
             by_scenario.setdefault(ep["scenario"], {})[r["controller"]] = Trace(
                 scenario=ep["scenario"], signals=tr, termination_reason=ep["termination_reason"], x_d_m=x_d,
-                reward=float("nan"))  # the results file keeps no episode return
+                reward=float("nan"), spec=specs.get(ep["scenario"]))  # the results file keeps no episode return
     written = []
     for name, traces in sorted(by_scenario.items())[:max_scenarios]:
         written.append(plot_episode(traces, out / f"{name.replace('/', '_')}.png", title=name))
