@@ -42,12 +42,10 @@ import json
 import math
 import multiprocessing
 import os
-import platform
 import subprocess
 import tempfile
 import time
 from concurrent.futures import FIRST_COMPLETED, wait
-from importlib import metadata
 from pathlib import Path
 from queue import Empty
 
@@ -55,6 +53,7 @@ import gymnasium as gym
 import numpy as np
 
 from fti.metrics import METRIC_NAMES, METRICS_VERSION, trace_metrics
+from fti.provenance import machine, software_versions
 from fti.rollout import run_episode
 from fti.score import SCORE_VERSION, aggregate, episode_score, reference_rms_n
 from fti.stopping import WorkerPool, deferred
@@ -306,16 +305,6 @@ def episode_plan(suite: Suite, seeds: list[int]) -> list[tuple[Scenario, int]]:
     return [(sc, seed) for sc in suite.scenarios for seed in (seeds if not is_deterministic(sc) else seeds[:1])]
 
 
-def software_versions() -> dict:
-    out = {"python": platform.python_version()}
-    for pkg in ("fti", "numpy", "scipy", "mujoco", "gymnasium", "stable-baselines3", "torch"):
-        try:
-            out[pkg] = metadata.version(pkg)
-        except metadata.PackageNotFoundError:
-            out[pkg] = None
-    return out
-
-
 def git_commit() -> str | None:
     """The checkout's HEAD (``-dirty`` with uncommitted changes to tracked files) when fti runs from a git
     checkout; ``None`` for an installed package (a wheel in a venv inside some checkout must not record it)."""
@@ -458,6 +447,7 @@ def _results(name: str, runs: list[str], suite: Suite, seeds: list[int], plan: l
         "aggregate": summarize(episodes, runs),
         "episodes": episodes,
         "versions": software_versions(),
+        "machine": machine(),
         "git_commit": git_commit(),
         "created_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "wall_time_s": wall_time_s,

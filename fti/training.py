@@ -1,5 +1,6 @@
 """``fti train``: the harness side of training. Picks the config (the shipped
-``configs/agents/<algo>.yml`` unless ``--config``), the eval suite (``dev``,
+``configs/agents/<algo>.yml`` unless ``--config``: a shipped config's name, or a
+path), the eval suite (``dev``,
 the first ``n_eval_episodes`` of its scenarios) and the provenance record, then
 runs :func:`agents.train.train`.
 """
@@ -9,7 +10,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from fti.evaluation import git_commit, software_versions
+from fti.evaluation import git_commit
+from fti.provenance import software_versions
 from fti.suites import load_suite
 from fti_env.config_files import config_path
 from fti_env.validation import ConfigError
@@ -50,12 +52,30 @@ def scenario_evaluator(scenarios, seeds=(0,)):
     return evaluate
 
 
+def shipped_configs() -> list[str]:
+    """The names of the shipped agent configs (``configs/agents/<name>.yml``)."""
+    return sorted(p.stem for p in config_path("agents").glob("*.yml"))
+
+
+def config_file(spec: str | None, algo: str) -> Path:
+    """``--config``: a shipped config's name (``residual_v1_ppo``, no suffix and no folder: found in the installed
+    package, so it works from a wheel) or a YAML path; none is the shipped ``<algo>``."""
+    spec = spec or algo
+    if "/" not in spec and not spec.endswith((".yml", ".yaml")):
+        if spec not in shipped_configs():
+            raise ConfigError(f"--config: {spec!r} is not a shipped config ({', '.join(shipped_configs())}); "
+                              "give one of those names or a YAML path")
+        return config_path("agents", f"{spec}.yml")
+    config = Path(spec)
+    if not config.is_file():
+        raise ConfigError(f"--config: {config} does not exist")
+    return config
+
+
 def train_from_cli(args) -> int:
     from agents.train import load_config, train
 
-    config = Path(args.config) if args.config else config_path("agents", f"{args.algo}.yml")
-    if not config.is_file():
-        raise ConfigError(f"--config: {config} does not exist")
+    config = config_file(args.config, args.algo)
     _, _, own = load_config(config, args.algo)  # a bad config fails before the eval suite is built
     s = train(args.algo, config, scenario_evaluator(load_suite(EVAL_SUITE).scenarios[:own["n_eval_episodes"]]),
               seed=args.seed, run_dir=Path(args.run_dir) if args.run_dir else None, resume=args.resume,
