@@ -61,7 +61,7 @@ MAX_DEPTH = 32  # a results file nests 4 levels, a shard's plan header (scenario
 REL_TOL = 1e-9
 ABS_TOL = 1e-9
 #: top-level fields that say when and where a file was written: typed by the schema, not recomputable
-INFORMATIONAL = ("versions", "git_commit", "created_utc", "wall_time_s", "workers", "run_with")
+INFORMATIONAL = ("versions", "machine", "git_commit", "created_utc", "wall_time_s", "workers", "run_with")
 
 
 class NotJSON(ConfigError):
