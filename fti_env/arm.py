@@ -221,8 +221,9 @@ class InnerLoop:
 
 
 def solve_start_pose(model: mujoco.MjModel, tip_pos: np.ndarray, tol_m: float = 1e-6,
-                     max_iter: int = 500) -> np.ndarray:
-    """Joint angles putting the tool tip at ``tip_pos`` (m) with the tool along +x.
+                     max_iter: int = 500, q_tool: np.ndarray = Q_TOOL) -> np.ndarray:
+    """Joint angles putting the tool tip at ``tip_pos`` (m) with the tool orientation ``q_tool``
+    (a unit quaternion w, x, y, z; default :data:`Q_TOOL`, the tool along +x).
 
     Damped least-squares IK from :data:`Q_SEED` on a scratch MjData. Raises
     ``RuntimeError`` if the pose is out of reach.
@@ -238,7 +239,7 @@ def solve_start_pose(model: mujoco.MjModel, tip_pos: np.ndarray, tol_m: float = 
         mujoco.mj_kinematics(model, d)
         err[:3] = tip_pos - d.site_xpos[site]
         mujoco.mju_mat2Quat(quat, d.site_xmat[site])
-        mujoco.mju_subQuat(rot, Q_TOOL, quat)
+        mujoco.mju_subQuat(rot, q_tool, quat)
         err[3:] = d.site_xmat[site].reshape(3, 3) @ rot
         if np.linalg.norm(err) < tol_m:
             break

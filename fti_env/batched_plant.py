@@ -54,8 +54,8 @@ class CpuPhysics:
     ``ids`` arguments are sorted int arrays of sub-envs, or None for all.
     """
 
-    def __init__(self, num_envs: int, physics_hz: int, nthread: int = 1):
-        model = load_model()
+    def __init__(self, num_envs: int, physics_hz: int, nthread: int = 1, model: mujoco.MjModel | None = None):
+        model = load_model() if model is None else model  # another model of the same arm (e.g. with sensors)
         model.opt.timestep = 1.0 / physics_hz
         self.model = model
         self.num_envs = num_envs
