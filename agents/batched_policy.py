@@ -3,8 +3,8 @@
 :func:`batched_policy` gives, for ``num_envs`` episodes of one
 :class:`agents.policy_controller.PolicyController` (the controllers :meth:`PolicyController.fresh` makes
 share its model, normaliser and schedule factory: :attr:`PolicyController.batch_key`), an object with
-the batched laws' interface (:mod:`baselines.batched_laws`): ``reset(ids, dt_s, x_dc_scale_m)``,
-``act(ids, obs) -> float32 actions``, ``trace(ids) -> {key: array}`` (the scalar ``trace()``'s keys).
+the row interface of a law (:class:`baselines.controller.Controller`): ``reset_rows(ids, dt_s, x_dc_scale_m)``,
+``act_rows(ids, obs) -> float32 actions``, ``trace_rows(ids) -> {key: array}`` (the scalar ``trace()``'s keys).
 Sub-env i gets what a ``PolicyController`` of its own gives, bit for bit
 (``tests/test_batched_policy.py``):
 
@@ -143,7 +143,7 @@ class BatchedPolicy:
         self._k = np.zeros(num_envs, np.int64)
         self.dt_s, self.x_dc_scale_m = float("nan"), 0.2
 
-    def reset(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:
+    def reset_rows(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:
         self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
         self._k[ids] = 0
 
@@ -153,7 +153,7 @@ class BatchedPolicy:
         actions = np.asarray(self.predict(feats), dtype=np.float32)  # as PolicyController._decide hands it on
         self.schedule.decide(ids, actions.astype(np.float64))  # the batched schedules take float64 rows
 
-    def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+    def act_rows(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
         s = self.schedule
         k = self._k[ids]
         first = k == 0
@@ -174,7 +174,7 @@ class BatchedPolicy:
         self._k[ids] = k + 1
         return s.act(ids, obs)
 
-    def trace(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+    def trace_rows(self, ids: np.ndarray) -> dict[str, np.ndarray]:
         return self.schedule.trace(ids)
 
 

@@ -4,8 +4,9 @@ A schedule (:class:`agents.gain_schedule.GainScheduler`, its v1
 :class:`agents.gain_tuning_v1.GainSchedulerV1`, :class:`agents.residual_v0.ResidualSchedule`)
 is the law a policy acts through and the features it sees. The batched forms here
 keep the same state as arrays over the sub-envs and do the scalar code's
-arithmetic elementwise in its order (:mod:`baselines.batched_laws`), so sub-env i
-gets the scalar schedule's numbers bit for bit (``tests/test_decision_vector_env.py``).
+arithmetic elementwise in its order, over the law itself built with one row per
+sub-env (:class:`baselines.controller.Controller`), so sub-env i gets the scalar
+schedule's numbers bit for bit (``tests/test_decision_vector_env.py``).
 What runs once per decision per sub-env (the action's gains: ``10 ** x``,
 ``np.expm1``) goes through the scalar code itself.
 
@@ -14,7 +15,7 @@ index array) and their rows: ``reset(ids, obs, dt_s, x_dc_scale_m) -> features``
 ``decide(ids, actions)``, ``act(ids, obs) -> plant actions`` (float32, one per
 sub-env), ``observe(ids, obs)``, ``features(ids)`` and ``trace(ids) -> {key: array}``;
 and ``n``, ``observation_shape``, ``action_shape``. :class:`PerEnvSchedules` gives
-that interface to N scalar schedules (a residual over a law with no batched form).
+that interface to N scalar schedules (a residual over a base that is not a classical law).
 """
 
 from __future__ import annotations
@@ -26,7 +27,8 @@ import numpy as np
 
 from agents import gain_schedule as gs
 from agents import gain_tuning_v1 as v1
-from baselines.batched_laws import BatchedLeeBuss, batched_law, py_max, py_min, unit_action
+from baselines.controller import Controller, unit_action
+from baselines.lee_buss import LeeBuss
 from fti_env.observation import IDX, SIZE
 
 _F, _FD, _E = IDX["f_n"], IDX["f_d_n"], IDX["e_f_n"]
@@ -54,7 +56,7 @@ class BatchedFeatures:
         self._last[ids] = obs
 
     def add(self, ids: np.ndarray, obs: np.ndarray) -> None:
-        f_d = py_max(obs[:, _FD].astype(np.float64), 1e-6)
+        f_d = np.maximum(obs[:, _FD].astype(np.float64), 1e-6)
         c = self._count[ids]
         self._f[ids, c] = obs[:, _F].astype(np.float64) / f_d
         self._e[ids, c] = obs[:, _E].astype(np.float64) / f_d
@@ -65,7 +67,7 @@ class BatchedFeatures:
         """Close the windows of ``ids`` (``actions``: each one's action applied during it, NaN rows where
         none was, i.e. right after reset) and return their features."""
         obs = self._last[ids]
-        f_d = py_max(obs[:, _FD].astype(np.float64), 1e-6)
+        f_d = np.maximum(obs[:, _FD].astype(np.float64), 1e-6)
         # the scalar code divides float32 by a Python float, which numpy does in float32
         o = np.empty((len(ids), self.size), np.float32)
         o[:, 0] = obs[:, _F] / f_d.astype(np.float32)
@@ -113,7 +115,7 @@ class BatchedGainScheduler:
         self.scalar = self._scalar(control_steps_per_decision)  # validates; its gains_for maps the actions
         self.n = self.scalar.n
         self.num_envs = num_envs
-        self.law = BatchedLeeBuss(num_envs)  # gains per sub-env, by the map
+        self.law = LeeBuss(gs.PAPER_GAINS, num_envs)  # gains per sub-env, by the map
         self.window = BatchedFeatures(num_envs, self.action_shape[0], self.n + 1)
         self._action = np.full((num_envs, self.action_shape[0]), math.nan)
         self.gains: list = [None] * num_envs  # each sub-env's LeeBussGains in force
@@ -126,13 +128,14 @@ class BatchedGainScheduler:
     def _set_gains(self, ids: np.ndarray, actions: np.ndarray) -> None:
         """The law's gains for each action row, by the scalar schedule's own map (kept per sub-env)."""
         g = [self.scalar.gains_for(a) for a in actions]
-        for i, x in zip(ids, g):
+        for i, x in zip(ids.tolist(), g):
             self.gains[i] = x
-        self.law.set_gains(ids, g)
+        cols = np.array([(x.m_kg, x.k0_n_per_m, x.k_f, x.k_v_s, x.b_n_s_per_m) for x in g]).reshape(len(g), 5).T
+        self.law.set_gain_values(ids, *cols)
 
     def reset(self, ids: np.ndarray, obs: np.ndarray, dt_s: float, x_dc_scale_m: float) -> np.ndarray:
         self.dt_s = self.scalar.dt_s = float(dt_s)
-        self.law.reset(ids, dt_s, x_dc_scale_m, [])
+        self.law.reset_rows(ids, dt_s, x_dc_scale_m)
         self._set_gains(ids, np.zeros((len(ids), *self.action_shape)))
         self._action[ids] = math.nan
         self.window.reset(ids, obs)
@@ -144,7 +147,7 @@ class BatchedGainScheduler:
         self._set_gains(ids, actions)
 
     def act(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
-        return self.law.act(ids, obs)
+        return self.law.act_rows(ids, obs)
 
     def observe(self, ids: np.ndarray, obs: np.ndarray) -> None:
         self.window.add(ids, obs)
@@ -154,7 +157,7 @@ class BatchedGainScheduler:
 
     def trace(self, ids: np.ndarray) -> dict[str, np.ndarray]:
         law = self.law
-        return {**law.trace(ids), "k_f": law.k_f[ids], "k_v_s": law.k_v_s[ids], "b_n_s_per_m": law.b_n_s_per_m[ids]}
+        return {**law.trace_rows(ids), "k_f": law.k_f[ids], "k_v_s": law.k_v_s[ids], "b_n_s_per_m": law.b_n_s_per_m[ids]}
 
 
 class BatchedStiffnessEstimate:
@@ -182,7 +185,7 @@ class BatchedStiffnessEstimate:
         w = self.w[ids]
         with np.errstate(divide="ignore", invalid="ignore"):
             mx = self.sx[ids] / w
-            var = py_max(self.sxx[ids] / w - mx * mx, 0.0)
+            var = np.maximum(self.sxx[ids] / w - mx * mx, 0.0)
         return np.where(w < 2, 0.0, var)
 
     def k_e_n_per_m(self, ids: np.ndarray) -> np.ndarray:
@@ -192,7 +195,7 @@ class BatchedStiffnessEstimate:
             cov = self.sxf[ids] / w - mx * mf
             k = (cov + v1.VAR_PRIOR_M2 * v1.K_E_PRIOR_N_PER_M) / (self.var_x_m2(ids) + v1.VAR_PRIOR_M2)
         lo, hi = v1.K_E_RANGE_N_PER_M
-        return np.where(w < 2, v1.K_E_PRIOR_N_PER_M, py_min(py_max(k, lo), hi))
+        return np.where(w < 2, v1.K_E_PRIOR_N_PER_M, np.minimum(np.maximum(k, lo), hi))
 
 
 class BatchedGainSchedulerV1(BatchedGainScheduler):
@@ -233,7 +236,7 @@ class BatchedGainSchedulerV1(BatchedGainScheduler):
         log10 = math.log10  # per element, as the scalar code (numpy's log10 may take another route)
         o[:, -3] = [log10(k / v1.K_E_PRIOR_N_PER_M) for k in k_e.tolist()]
         o[:, -2] = [log10(1.0 + v / v1.VAR_PRIOR_M2) for v in self.k_e.var_x_m2(ids).tolist()]
-        o[:, -1] = [log10(r) for r in py_max(self.rho(ids, k_e), 1e-12).tolist()]
+        o[:, -1] = [log10(r) for r in np.maximum(self.rho(ids, k_e), 1e-12).tolist()]
         return o
 
     def trace(self, ids):
@@ -242,8 +245,8 @@ class BatchedGainSchedulerV1(BatchedGainScheduler):
 
 
 class BatchedResidual:
-    """:class:`agents.residual_v0.ResidualSchedule` over ``num_envs`` sub-envs; its base law batched
-    (:func:`baselines.batched_laws.batched_law`), or None if it has no batched form."""
+    """:class:`agents.residual_v0.ResidualSchedule` over ``num_envs`` sub-envs; its base law with one row per
+    sub-env."""
 
     def __init__(self, num_envs: int, scalar, base_law):
         self.scalar = scalar
@@ -258,7 +261,7 @@ class BatchedResidual:
         self.x_dc_scale_m = 0.2
 
     def reset(self, ids, obs, dt_s, x_dc_scale_m):
-        self.base.reset(ids, dt_s, x_dc_scale_m)
+        self.base.reset_rows(ids, dt_s, x_dc_scale_m)
         self.x_dc_scale_m = float(x_dc_scale_m)
         self._action[ids] = math.nan
         self.correction_m[ids] = 0.0
@@ -271,7 +274,7 @@ class BatchedResidual:
         self.correction_m[ids] = np.clip(actions[:, 0], -1.0, 1.0) * self.max_correction_m
 
     def act(self, ids, obs):
-        self.base.act(ids, obs)
+        self.base.act_rows(ids, obs)
         x_dc = self.base.x_dc[ids] + self.correction_m[ids]
         self.x_dc[ids] = x_dc
         return unit_action(x_dc, self.x_dc_scale_m)
@@ -321,10 +324,15 @@ class PerEnvSchedules:
         return {key: np.array([r[key] for r in rows]) for key in rows[0]} if rows else {}
 
 
+def _rows_of(law, num_envs: int):
+    """The classical law ``law`` (same class and gains) with ``num_envs`` rows, or None for any other base."""
+    return type(law)(law.gains, num_envs=num_envs) if isinstance(law, Controller) else None
+
+
 def residual(num_envs: int, make_scalar: Callable[[], object]):
-    """The batched residual schedule if its base law has a batched form, else N scalar ones."""
+    """The batched residual schedule if its base is a classical law, else N scalar ones."""
     scalar = make_scalar()
-    law = batched_law(scalar.base, num_envs)
+    law = _rows_of(scalar.base, num_envs)
     return PerEnvSchedules(num_envs, make_scalar) if law is None else BatchedResidual(num_envs, scalar, law)
 
 
@@ -364,7 +372,7 @@ class BatchedDirect:
 
 class BatchedBoost:
     """:class:`agents.residual_v1.BoostSchedule` (Seraji & Colbaugh with the approach boost) over ``num_envs``
-    sub-envs, its law batched (``base_law``: :class:`baselines.batched_laws.BatchedSerajiColbaugh`).
+    sub-envs, its law with one row per sub-env (``base_law``: :class:`baselines.seraji_colbaugh.SerajiColbaugh`).
     ``deciding[i]``: sub-env i's boost is still on (the scalar schedule's ``deciding``)."""
 
     def __init__(self, num_envs: int, scalar, base_law):
@@ -393,7 +401,7 @@ class BatchedBoost:
         self.phi[ids] = rv1.PHI_CENTRE + rv1.PHI_HALF_RANGE * a[:, 1]
 
     def reset(self, ids, obs, dt_s, x_dc_scale_m):
-        self.base.reset(ids, dt_s, x_dc_scale_m)
+        self.base.reset_rows(ids, dt_s, x_dc_scale_m)
         self.dt_s, self.x_dc_scale_m = float(dt_s), float(x_dc_scale_m)
         self.k[ids] = 0
         self.boost_on[ids] = self.deciding[ids] = self.boost_enabled
@@ -408,7 +416,7 @@ class BatchedBoost:
             self._set_action(ids[on], np.asarray(actions, dtype=np.float64)[on])
 
     def act(self, ids, obs):
-        out = self.base.act(ids, obs)  # the law's state advances at every step, its output used once the boost ends
+        out = self.base.act_rows(ids, obs)  # the law's state advances at every step, its output used once the boost ends
         self.x_dc[ids] = self.base.x_dc[ids]
         t_s = self.k[ids] * self.dt_s
         self.k[ids] += 1
@@ -451,7 +459,7 @@ class BatchedBoost:
         return o
 
     def trace(self, ids):
-        return {**self.base.trace(ids), "x_dc_m": self.x_dc[ids], "x_dc_base_m": self.base.x_dc[ids],
+        return {**self.base.trace_rows(ids), "x_dc_m": self.x_dc[ids], "x_dc_base_m": self.base.x_dc[ids],
                 "boost_on": self.boost_on[ids].astype(np.float64), "push_factor": self.B[ids],
                 "stop_fraction": self.phi[ids]}
 
@@ -473,7 +481,7 @@ def for_schedule(num_envs: int, scalar, make_scalar: Callable[[], object]):
     if kind is ResidualSchedule:
         return residual(num_envs, make_scalar)
     if kind is BoostSchedule:
-        law = batched_law(scalar.base, num_envs)
+        law = _rows_of(scalar.base, num_envs)
         if law is not None:
             return BatchedBoost(num_envs, scalar, law)
     return PerEnvSchedules(num_envs, make_scalar)

@@ -26,7 +26,6 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from baselines.batched_laws import py_min
 from agents.decision_env import WORST_DECISION_REWARD
 from fti_env.safety import SAFETY_FACTOR
 from fti_env.validation import ConfigError, as_int
@@ -129,7 +128,7 @@ class DecisionVectorEnv(VectorEnv):
             count[ids] += 1
             # DecisionEnv.step's reward terms, each sub-env's in the scalar code's order
             f, f_d = info["f_true_n"][ids], info["f_d_n"][ids]
-            track[ids] -= py_min(np.abs(f_d - f) / f_d, 2.0)
+            track[ids] -= np.minimum(np.abs(f_d - f) / f_d, 2.0)
             safety[ids] -= (f > SAFETY_FACTOR * f_d).astype(np.float64)
             touching = f > 0
             lost = ~touching & self._had_contact[ids]

@@ -71,7 +71,7 @@ class ResidualSchedule:
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         self.base.act(obs)
-        self.x_dc = self.base.x_dc + self.correction_m
+        self.x_dc = float(self.base.x_dc[0]) + self.correction_m
         return np.array([min(1.0, max(-1.0, self.x_dc / self.x_dc_scale_m))], dtype=np.float32)
 
     def observe(self, obs: np.ndarray) -> None:
@@ -81,7 +81,7 @@ class ResidualSchedule:
         return self.window.features(self._action)
 
     def trace(self) -> dict[str, float]:
-        return {"x_dc_m": self.x_dc, "x_dc_base_m": self.base.x_dc, "correction_m": self.correction_m}
+        return {"x_dc_m": self.x_dc, "x_dc_base_m": float(self.base.x_dc[0]), "correction_m": self.correction_m}
 
 
 def schedule_from_kwargs(env_kwargs: dict) -> ResidualSchedule:

@@ -143,7 +143,7 @@ class BoostSchedule:
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         out = self.base.act(obs)  # the law's state advances at every step, its output used once the boost ends
-        self.x_dc = self.base.x_dc
+        self.x_dc = float(self.base.x_dc[0])
         t_s = self.k * self.dt_s
         self.k += 1
         if self.boost_on:
@@ -151,7 +151,7 @@ class BoostSchedule:
             if f >= self.phi * f_d or t_s >= self.max_boost_s:
                 self.boost_on = self.deciding = False
             else:
-                x_c = self.base.x0 + self.B * f_d / self.base.k_e_hat
+                x_c = float(self.base.x0[0]) + self.B * f_d / float(self.base.k_e_hat[0])
                 self.x_dc = float(obs[IDX["x_d_m"]]) - x_c
                 out = np.array([min(1.0, max(-1.0, self.x_dc / self.x_dc_scale_m))], dtype=np.float32)
         return out
@@ -162,8 +162,8 @@ class BoostSchedule:
     def features(self) -> np.ndarray:
         obs, law = self._obs, self.base
         f_d = float(obs[IDX["f_d_n"]])
-        x0 = float(obs[IDX["x_m"]]) if math.isnan(law.x0) else law.x0
-        k_e = law.k_e_hat
+        x0 = float(obs[IDX["x_m"]]) if math.isnan(law.x0[0]) else float(law.x0[0])
+        k_e = float(law.k_e_hat[0])
         return np.array([f_d / F_SCALE_N, math.log10(k_e / K_REF_N_PER_M), f_d / k_e / DEPTH_SCALE_M,
                          float(obs[IDX["f_n"]]) / f_d if f_d > 0 else 0.0,
                          (float(obs[IDX["x_m"]]) - x0) / DEPTH_SCALE_M,
@@ -171,7 +171,7 @@ class BoostSchedule:
                          self.k * self.dt_s / self.max_boost_s, *self._action], dtype=np.float32)
 
     def trace(self) -> dict[str, float]:
-        return {**self.base.trace(), "x_dc_m": self.x_dc, "x_dc_base_m": self.base.x_dc,
+        return {**self.base.trace(), "x_dc_m": self.x_dc, "x_dc_base_m": float(self.base.x_dc[0]),
                 "boost_on": float(self.boost_on), "push_factor": self.B, "stop_fraction": self.phi}
 
 

@@ -53,7 +53,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from baselines.controller import Controller, Gains, obs_value
+from baselines.controller import Controller, Gains, column
 from fti_env.validation import non_negative, positive
 
 
@@ -76,19 +76,28 @@ class AdmittancePI(Controller):
         "k_i_m_per_n_s": (1.0e-5, 1.0e-1, "log"),
     }
 
-    def _reset_state(self) -> None:
-        self.x_c0 = math.nan  # set from the first observation
-        self.integral = 0.0
-        self.x_c = math.nan
+    def __init__(self, gains: AdmittancePIGains, num_envs: int = 1):
+        super().__init__(gains, num_envs)
+        n = self.num_envs
+        self.x_c0 = np.full(n, math.nan)  # set from the first observation
+        self.integral = np.zeros(n)
+        self.x_c = np.full(n, math.nan)
 
-    def compute_x_dc(self, obs: np.ndarray) -> float:
+    def _reset_rows(self, ids: np.ndarray) -> None:
+        self.x_c0[ids] = self.x_c[ids] = math.nan
+        self.integral[ids] = 0.0
+
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
         g = self.gains
-        if math.isnan(self.x_c0):
-            self.x_c0 = obs_value(obs, "x_m")
-        e_f = obs_value(obs, "e_f_n")
-        self.integral += self.dt_s * e_f
-        self.x_c = self.x_c0 + g.k_p_m_per_n * e_f + g.k_i_m_per_n_s * self.integral
-        return obs_value(obs, "x_d_m") - self.x_c
+        first = np.isnan(self.x_c0[ids])
+        if first.any():
+            self.x_c0[ids[first]] = column(obs[first], "x_m")
+        e_f = column(obs, "e_f_n")
+        with np.errstate(all="ignore"):
+            integral = self.integral[ids] + self.dt_s * e_f
+            x_c = self.x_c0[ids] + g.k_p_m_per_n * e_f + g.k_i_m_per_n_s * integral
+        self.integral[ids], self.x_c[ids] = integral, x_c
+        return column(obs, "x_d_m") - x_c
 
-    def trace(self) -> dict[str, float]:
-        return {"x_dc_m": self.x_dc, "x_c_m": self.x_c, "integral_e_f_n_s": self.integral}
+    def trace_rows(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        return {"x_dc_m": self.x_dc[ids], "x_c_m": self.x_c[ids], "integral_e_f_n_s": self.integral[ids]}

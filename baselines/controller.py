@@ -1,11 +1,18 @@
 """The controller interface: what every force-tracking law (and every learned
 policy) implements to be run on ``FTI/ForceTracking-v0`` and evaluated.
 
-A controller is stateful: :meth:`Controller.reset` starts an episode with the
-env's control period and action scale, :meth:`Controller.act` maps one
-observation (layout in :mod:`fti_env.observation`) to one action in [-1, 1]
-(``x_dc = action * x_dc_scale_m``). Gains are a frozen, validated dataclass;
-named presets live in ``PRESETS``, and ``tuned`` in ``configs/tuned/`` (:mod:`baselines.tuned_gains`).
+A controller is stateful and runs N episodes at once, one row each (``num_envs``,
+default 1); its state is (N,) arrays. One episode is the N = 1 case:
+:meth:`Controller.reset` starts it with the env's control period and action scale,
+:meth:`Controller.act` maps one observation (layout in :mod:`fti_env.observation`)
+to one action in [-1, 1] (``x_dc = action * x_dc_scale_m``), :meth:`Controller.trace`
+gives its internal signals. The same on rows ``ids`` (an index array) of (N, obs)
+observations: :meth:`Controller.reset_rows`, :meth:`Controller.act_rows`,
+:meth:`Controller.trace_rows`. A law writes :meth:`Controller.compute_x_dc` (and
+``_reset_rows``, ``trace_rows``) once, on rows; a row's numbers never depend on N
+or on the other rows. Gains are a frozen, validated dataclass, one set for every
+row; named presets live in ``PRESETS``, and ``tuned`` in ``configs/tuned/``
+(:mod:`baselines.tuned_gains`).
 """
 
 from __future__ import annotations
@@ -18,7 +25,7 @@ from typing import ClassVar
 import numpy as np
 
 from fti_env.observation import IDX
-from fti_env.validation import ConfigError, check_keys
+from fti_env.validation import ConfigError, as_int, check_keys
 
 
 @dataclasses.dataclass(frozen=True)
@@ -39,19 +46,21 @@ class Gains:
 
 
 class Controller(ABC):
-    """Maps observations to actions at the control rate."""
+    """Maps observations to actions at the control rate, for ``num_envs`` episodes (rows) at once."""
 
     name: ClassVar[str]
     GAINS: ClassVar[type[Gains]]
     PRESETS: ClassVar[dict[str, Gains]]
 
-    def __init__(self, gains: Gains):
+    def __init__(self, gains: Gains, num_envs: int = 1):
         if not isinstance(gains, self.GAINS):
             raise ConfigError(f"gains: expected {self.GAINS.__name__}, got {type(gains).__name__}")
         self.gains = gains
+        self.num_envs = as_int("num_envs", num_envs, low=1)
         self.dt_s = math.nan  # the control period, set by reset() from the env
         self.x_dc_scale_m = 0.2
-        self.x_dc = 0.0
+        self.x_dc = np.zeros(self.num_envs)  # each row's last x_dc (m)
+        self.started = np.zeros(self.num_envs, bool)  # each row's episode has had its first step
 
     @classmethod
     def presets(cls) -> dict[str, Gains]:
@@ -71,41 +80,67 @@ class Controller(ABC):
             raise ConfigError(f"preset: {cls.name} has no preset {preset!r}; available: {sorted(presets)}")
         return cls(presets[preset])
 
+    # one episode: row 0
+
     def reset(self, dt_s: float, x_dc_scale_m: float) -> None:
-        """Start an episode: control period (s) and the env's action scale (m)."""
-        self.dt_s = float(dt_s)
-        self.x_dc_scale_m = float(x_dc_scale_m)
-        self.x_dc = 0.0
-        self._started = False
-        self._reset_state()
-
-    def _reset_state(self) -> None:
-        """Clear per-episode state (override)."""
-
-    def _start_filter_at_tool(self, obs: np.ndarray) -> bool:
-        """On an episode's first step, put ``self.filter`` at rest at x_dc = x_d - x: the compliant
-        trajectory starts at the tool (bumpless), as x = x_c in the paper's ideal loop. True on that step."""
-        if self._started:
-            return False
-        self.filter.reset(obs_value(obs, "x_d_m") - obs_value(obs, "x_m"), 0.0)
-        self._started = True
-        return True
-
-    @abstractmethod
-    def compute_x_dc(self, obs: np.ndarray) -> float:
-        """The compliant offset x_dc = x_d - x_c (m) to apply for the next control period."""
+        """Start an episode on every row: control period (s) and the env's action scale (m)."""
+        self.reset_rows(np.arange(self.num_envs), dt_s, x_dc_scale_m)
 
     def act(self, obs: np.ndarray) -> np.ndarray:
-        """One action in [-1, 1] from one observation."""
-        self.x_dc = float(self.compute_x_dc(obs))
-        a = self.x_dc / self.x_dc_scale_m
-        return np.array([min(1.0, max(-1.0, a))], dtype=np.float32)
+        """One action in [-1, 1] (shape (1,), float32) from one observation."""
+        return self.act_rows(ROW0, obs[None, :])
 
     def trace(self) -> dict[str, float]:
-        """Internal signals for plots (e.g. the target stiffness k(t)); override."""
-        return {"x_dc_m": self.x_dc}
+        """Internal signals for plots (e.g. the target stiffness k(t))."""
+        return {key: float(v[0]) for key, v in self.trace_rows(ROW0).items()}
+
+    # N rows
+
+    def reset_rows(self, ids: np.ndarray, dt_s: float, x_dc_scale_m: float) -> None:
+        """Start an episode on rows ``ids``; the period and scale are every row's."""
+        self.dt_s = float(dt_s)
+        self.x_dc_scale_m = float(x_dc_scale_m)
+        self.x_dc[ids] = 0.0
+        self.started[ids] = False
+        self._reset_rows(ids)
+
+    def _reset_rows(self, ids: np.ndarray) -> None:
+        """Clear the per-episode state of rows ``ids`` (override)."""
+
+    def act_rows(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """The actions in [-1, 1] (float32, one per row) of rows ``ids`` from their observations (one row each)."""
+        x_dc = self.compute_x_dc(ids, obs)
+        self.x_dc[ids] = x_dc
+        self.started[ids] = True
+        return unit_action(x_dc, self.x_dc_scale_m)
+
+    @abstractmethod
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """The compliant offsets x_dc = x_d - x_c (m) of rows ``ids`` for the next control period."""
+
+    def trace_rows(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        """Internal signals of rows ``ids``, one array per key (override)."""
+        return {"x_dc_m": self.x_dc[ids]}
+
+    def _start_filter_at_tool(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """On an episode's first step, put the row of ``self.filter`` at rest at x_dc = x_d - x: the compliant
+        trajectory starts at the tool (bumpless), as x = x_c in the paper's ideal loop. The rows (a mask over
+        ``ids``) for which this is the first step."""
+        first = ~self.started[ids]
+        if first.any():
+            self.filter.reset(ids[first], column(obs[first], "x_d_m") - column(obs[first], "x_m"), 0.0)
+        return first
 
 
-def obs_value(obs: np.ndarray, name: str) -> float:
-    """One named entry of an observation."""
-    return float(obs[IDX[name]])
+ROW0 = np.zeros(1, np.int64)  # the one row of a single episode
+
+
+def column(obs: np.ndarray, name: str) -> np.ndarray:
+    """One named field of each observation row, as float64."""
+    return obs[:, IDX[name]].astype(np.float64)
+
+
+def unit_action(x_dc_m: np.ndarray, x_dc_scale_m: float) -> np.ndarray:
+    """The env's actions x_dc / x_dc_scale_m clipped to [-1, 1], float32; NaN gives -1."""
+    a = x_dc_m / x_dc_scale_m
+    return np.where(a > -1.0, np.minimum(a, 1.0), -1.0).astype(np.float32)

@@ -34,7 +34,7 @@ for every sigma > 0.
 
 The damping is varied inside the filter, as published: each period the filter
 m x'' + b_n x' = w_n, w_n = f_n - f_d, is advanced exactly (zero-order hold,
-:func:`baselines.impedance_filter.damped_step`; ``discretization: euler`` takes
+:meth:`baselines.impedance_filter.ImpedanceFilter.step_damped`; ``discretization: euler`` takes
 one semi-implicit Euler step instead) with its damping b_n = b +
 Delta_b[n] held over the period, of either sign. Within the period the damping
 force is b_n x_dc'(t), not the held product b Phi of Jung et al.: the two laws
@@ -69,13 +69,12 @@ and across a stiffness switch; with 1e-3 the loop settles 100 times slower after
 from __future__ import annotations
 
 import dataclasses
-import math
 from typing import ClassVar
 
 import numpy as np
 
-from baselines.controller import Controller, Gains, obs_value
-from baselines.impedance_filter import DISCRETIZATIONS, ImpedanceFilter, damped_step
+from baselines.controller import Controller, Gains, column
+from baselines.impedance_filter import DISCRETIZATIONS, ImpedanceFilter
 from fti_env.validation import choice, non_negative, positive
 
 
@@ -106,28 +105,32 @@ class DuanVariableDamping(Controller):
         "eps_m_per_s": (1.0e-6, 1.0e-1, "log"),
     }
 
-    def _reset_state(self) -> None:
-        g = self.gains
-        self.filter = ImpedanceFilter(g.m_kg, g.b_n_s_per_m, 0.0, self.dt_s, g.discretization)
-        self.phi = 0.0
-        self.e_f_prev = 0.0
-        self.b_t = g.b_n_s_per_m
+    def __init__(self, gains: DuanVariableDampingGains, num_envs: int = 1):
+        super().__init__(gains, num_envs)
+        n = self.num_envs
+        self.filter = ImpedanceFilter(n, gains.discretization)
+        self.phi_m_per_s = np.zeros(n)  # the adaptive term Phi
+        self.e_f_prev = np.zeros(n)
+        self.b_t = np.full(n, gains.b_n_s_per_m)  # the damping held inside the filter over the last period
 
-    def compute_x_dc(self, obs: np.ndarray) -> float:
+    def _reset_rows(self, ids: np.ndarray) -> None:
         g = self.gains
-        e_f = obs_value(obs, "e_f_n")
-        if not self._start_filter_at_tool(obs):
-            self.phi += g.sigma * self.e_f_prev / g.b_n_s_per_m  # Phi(t) = Phi(t-T) + sigma e_f(t-T) / b
-        self.e_f_prev = e_f
-        flt = self.filter
-        delta_b = g.b_n_s_per_m * self.phi / (flt.v + math.copysign(g.eps_m_per_s, flt.v))
-        self.b_t = g.b_n_s_per_m + delta_b  # the damping held inside the filter over this period
-        if g.discretization == "zoh":
-            flt.x, flt.v = damped_step(flt.x, flt.v, -e_f, g.m_kg, self.b_t, self.dt_s)
-        else:  # semi-implicit Euler with the same held damping
-            flt.v += self.dt_s * (-e_f - self.b_t * flt.v) / g.m_kg
-            flt.x += self.dt_s * flt.v
-        return flt.x
+        self.filter.reset(ids, 0.0, 0.0)
+        self.filter.set_params(ids, g.m_kg, g.b_n_s_per_m, 0.0, self.dt_s)
+        self.phi_m_per_s[ids] = self.e_f_prev[ids] = 0.0
+        self.b_t[ids] = g.b_n_s_per_m
 
-    def trace(self) -> dict[str, float]:
-        return {"x_dc_m": self.x_dc, "phi_m_per_s": self.phi, "b_t_n_s_per_m": self.b_t}
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        g = self.gains
+        e_f = column(obs, "e_f_n")
+        later = ~self._start_filter_at_tool(ids, obs)
+        phi, v = self.phi_m_per_s[ids], self.filter.v[ids]
+        with np.errstate(all="ignore"):
+            # Phi(t) = Phi(t-T) + sigma e_f(t-T) / b
+            phi = np.where(later, phi + g.sigma * self.e_f_prev[ids] / g.b_n_s_per_m, phi)
+            b_t = g.b_n_s_per_m + g.b_n_s_per_m * phi / (v + np.copysign(g.eps_m_per_s, v))
+        self.phi_m_per_s[ids], self.e_f_prev[ids], self.b_t[ids] = phi, e_f, b_t
+        return self.filter.step_damped(ids, -e_f, b_t)
+
+    def trace_rows(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        return {"x_dc_m": self.x_dc[ids], "phi_m_per_s": self.phi_m_per_s[ids], "b_t_n_s_per_m": self.b_t[ids]}

@@ -1,18 +1,24 @@
-"""The target-impedance filter m x_dc'' + b x_dc' + k x_dc = w, sampled exactly.
+"""The target-impedance filter m x_dc'' + b x_dc' + k x_dc = w, sampled exactly, for N rows at once.
 
 With the input w held constant over a control period T (zero-order hold) the
 update ``[x, v]_{n+1} = Phi [x, v]_n + Gamma w_n`` is the exact solution of the
 continuous filter between samples (``Phi = expm(A T)``: in closed form for
 k = 0, the case of the variable-stiffness laws whose gains may change at every
-decision, else computed with scipy once per episode). This is the deliberate discretization of every impedance
-law here: the filter itself adds no error, so any instability of a sampled
-loop is the loop's, not an integrator artefact. ``"euler"`` (semi-implicit
-Euler: ``v += T (w - k x - b v) / m; x += T v``) is available for comparison;
-it is unstable on its own once ``b T / m >= 2``.
+decision, else computed with scipy; :func:`zoh_matrices`, once per gain set and
+period). This is the deliberate discretization of every impedance law here: the
+filter itself adds no error, so any instability of a sampled loop is the loop's,
+not an integrator artefact. ``"euler"`` (semi-implicit Euler: ``v += T (w - k x
+- b v) / m; x += T v``) is available for comparison; it is unstable on its own
+once ``b T / m >= 2``.
+
+:class:`ImpedanceFilter` holds N filters (one per episode of a law), each row
+with its own m, b, k and T; its methods take ``ids`` (an index array of rows)
+and one value per row. A row's numbers never depend on the other rows.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -23,59 +29,97 @@ from fti_env.validation import choice
 DISCRETIZATIONS = ("zoh", "euler")
 
 
+@functools.lru_cache(maxsize=4096)
+def zoh_matrices(m_kg: float, b_n_s_per_m: float, k_n_per_m: float, dt_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """(Phi, Gamma) of one exact period T = dt_s of m x'' + b x' + k x = w with w held (read-only arrays)."""
+    if k_n_per_m == 0.0:
+        # closed form of expm for m x'' + b x' = w (k = 0, the variable-stiffness laws): with
+        # a = b / m and q = 1 - exp(-a T): v+ = v (1 - q) + w q / b, x+ = x + v q / a + w (T - q / a) / b
+        a = b_n_s_per_m / m_kg
+        q = -np.expm1(-a * dt_s)
+        phi = np.array([[1.0, q / a], [0.0, 1.0 - q]])
+        gamma = np.array([(dt_s - q / a) / b_n_s_per_m, q / b_n_s_per_m])
+    else:
+        aug = np.zeros((3, 3))
+        aug[:2, :2] = [[0.0, 1.0], [-k_n_per_m / m_kg, -b_n_s_per_m / m_kg]]
+        aug[1, 2] = 1.0 / m_kg
+        e = expm(aug * dt_s)
+        phi, gamma = e[:2, :2].copy(), e[:2, 2].copy()
+    phi.flags.writeable = gamma.flags.writeable = False
+    return phi, gamma
+
+
 class ImpedanceFilter:
-    def __init__(self, m_kg: float, b_n_s_per_m: float, k_n_per_m: float, dt_s: float,
-                 discretization: str = "zoh"):
-        self.m, self.b, self.k, self.dt = m_kg, b_n_s_per_m, k_n_per_m, dt_s
+    """``num_rows`` filters m x'' + b x' + k x = w; state ``x``, ``v`` (m, m/s), one entry per row."""
+
+    def __init__(self, num_rows: int, discretization: str = "zoh"):
+        n = num_rows
         self.discretization = choice("discretization", discretization, DISCRETIZATIONS)
-        if k_n_per_m == 0.0:
-            # closed form of expm for m x'' + b x' = w (k = 0, the variable-stiffness laws): with
-            # a = b / m and q = 1 - exp(-a T): v+ = v (1 - q) + w q / b, x+ = x + v q / a + w (T - q / a) / b
-            a = b_n_s_per_m / m_kg
-            q = -np.expm1(-a * dt_s)
-            self.phi = np.array([[1.0, q / a], [0.0, 1.0 - q]])
-            self.gamma = np.array([(dt_s - q / a) / b_n_s_per_m, q / b_n_s_per_m])
-        else:
-            a = np.array([[0.0, 1.0], [-k_n_per_m / m_kg, -b_n_s_per_m / m_kg]])
-            aug = np.zeros((3, 3))
-            aug[:2, :2] = a
-            aug[1, 2] = 1.0 / m_kg
-            e = expm(aug * dt_s)
-            self.phi = e[:2, :2].copy()
-            self.gamma = e[:2, 2].copy()
-        self.x = 0.0
-        self.v = 0.0
+        self.x, self.v = np.zeros(n), np.zeros(n)
+        self.m, self.b, self.k, self.dt = (np.full(n, math.nan) for _ in range(4))
+        self.phi = np.full((2, 2, n), math.nan)  # phi[:, :, i]: row i's Phi
+        self.gamma = np.full((2, n), math.nan)
 
-    def reset(self, x: float = 0.0, v: float = 0.0) -> None:
-        self.x, self.v = x, v
-
-    def step(self, w: float) -> float:
-        """Advance one period with input w (N) held; returns the new x_dc (m)."""
+    def set_params(self, ids: np.ndarray, m_kg, b_n_s_per_m, k_n_per_m, dt_s: float) -> None:
+        """Rows ``ids`` take m, b, k (one value, or one per row) and the period dt_s; their state is kept."""
+        shape = np.zeros(len(ids))
+        m, b, k = (np.asarray(v, np.float64) + shape for v in (m_kg, b_n_s_per_m, k_n_per_m))
+        self.m[ids], self.b[ids], self.k[ids], self.dt[ids] = m, b, k, dt_s
         if self.discretization == "zoh":
-            p, g = self.phi, self.gamma
-            x = p[0, 0] * self.x + p[0, 1] * self.v + g[0] * w
-            self.v = p[1, 0] * self.x + p[1, 1] * self.v + g[1] * w
-            self.x = x
-        else:
-            self.v += self.dt * (w - self.k * self.x - self.b * self.v) / self.m
-            self.x += self.dt * self.v
-        return self.x
+            for i, m_i, b_i, k_i in zip(np.asarray(ids).tolist(), m.tolist(), b.tolist(), k.tolist()):
+                self.phi[:, :, i], self.gamma[:, i] = zoh_matrices(m_i, b_i, k_i, float(dt_s))
+
+    def reset(self, ids: np.ndarray, x_m, v_m_per_s=0.0) -> None:
+        self.x[ids], self.v[ids] = x_m, v_m_per_s
+
+    def step(self, ids: np.ndarray, w_n: np.ndarray) -> np.ndarray:
+        """Advance rows ``ids`` one period with their inputs w (N) held; returns their new x (m)."""
+        x, v = self.x[ids], self.v[ids]
+        with np.errstate(all="ignore"):  # a diverging loop overflows to inf, as IEEE arithmetic does
+            if self.discretization == "zoh":
+                p, g = self.phi[:, :, ids], self.gamma[:, ids]
+                x_new = p[0, 0] * x + p[0, 1] * v + g[0] * w_n
+                v_new = p[1, 0] * x + p[1, 1] * v + g[1] * w_n
+            else:
+                v_new = v + self.dt[ids] * (w_n - self.k[ids] * x - self.b[ids] * v) / self.m[ids]
+                x_new = x + self.dt[ids] * v_new
+        self.x[ids], self.v[ids] = x_new, v_new
+        return x_new
+
+    def step_damped(self, ids: np.ndarray, w_n: np.ndarray, b_n_s_per_m: np.ndarray) -> np.ndarray:
+        """Advance rows ``ids`` (stiffness 0) one period with this period's damping b (one per row, of either
+        sign) in place of their own: ZOH by :func:`damped_step`, or one semi-implicit Euler step. Their new x."""
+        x, v, m, dt = self.x[ids], self.v[ids], self.m[ids], self.dt[ids]
+        with np.errstate(all="ignore"):
+            if self.discretization == "zoh":
+                x_new, v_new = damped_step(x, v, w_n, m, b_n_s_per_m, dt)
+            else:
+                v_new = v + dt * (w_n - b_n_s_per_m * v) / m
+                x_new = x + dt * v_new
+        self.x[ids], self.v[ids] = x_new, v_new
+        return x_new
 
 
-def damped_step(x_m: float, v_m_per_s: float, w_n: float, m_kg: float, b_n_s_per_m: float,
-                dt_s: float) -> tuple[float, float]:
-    """One exact (ZOH) period of m x'' + b x' = w with this period's b, of either sign: the new (x, v).
+def damped_step(x_m: np.ndarray, v_m_per_s: np.ndarray, w_n: np.ndarray, m_kg: np.ndarray,
+                b_n_s_per_m: np.ndarray, dt_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """One exact (ZOH) period of m x'' + b x' = w with this period's b, of either sign, for each row: (x, v).
 
     For the laws whose damping changes at every decision (Duan et al.): with a = b/m and
     q = 1 - exp(-a T), v+ = v (1 - q) + w q / b and x+ = x + v q / a + w (T - q / a) / b; a
     negative b grows the state by exp(|a| T) within the period. |a T| < 1e-9 uses the b = 0
-    limit (x+ = x + v T + w T^2 / (2 m), v+ = v + w T / m).
+    limit (x+ = x + v T + w T^2 / (2 m), v+ = v + w T / m); -a T > 700 (exp overflows: the state
+    leaves any range the env accepts) gives inf of the sign of v (of w where v = 0).
     """
-    a = b_n_s_per_m / m_kg
-    if abs(a * dt_s) < 1e-9:
-        return x_m + v_m_per_s * dt_s + w_n * dt_s * dt_s / (2.0 * m_kg), v_m_per_s + w_n * dt_s / m_kg
-    if -a * dt_s > 700.0:  # exp overflows: the state leaves any range the env accepts
-        return math.copysign(math.inf, v_m_per_s or w_n), math.copysign(math.inf, v_m_per_s or w_n)
-    q = -math.expm1(-a * dt_s)
-    return (x_m + v_m_per_s * q / a + w_n * (dt_s - q / a) / b_n_s_per_m,
-            v_m_per_s * (1.0 - q) + w_n * q / b_n_s_per_m)
+    x, v, w, m, b, dt = np.broadcast_arrays(*(np.asarray(a, np.float64) for a in
+                                              (x_m, v_m_per_s, w_n, m_kg, b_n_s_per_m, dt_s)))
+    a = b / m
+    with np.errstate(all="ignore"):
+        q = -np.expm1(-a * dt)
+        x_new = x + v * q / a + w * (dt - q / a) / b
+        v_new = v * (1.0 - q) + w * q / b
+        small = np.abs(a * dt) < 1e-9
+        x_new = np.where(small, x + v * dt + w * dt * dt / (2.0 * m), x_new)
+        v_new = np.where(small, v + w * dt / m, v_new)
+    big = -a * dt > 700.0
+    inf = np.copysign(math.inf, np.where(v == 0.0, w, v))
+    return np.where(big, inf, x_new), np.where(big, inf, v_new)

@@ -69,7 +69,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from baselines.controller import Controller, Gains, obs_value
+from baselines.controller import Controller, Gains, column
 from baselines.impedance_filter import DISCRETIZATIONS, ImpedanceFilter
 from fti_env.validation import choice, non_negative, positive
 
@@ -98,19 +98,32 @@ class JungHsiaBonitz(Controller):
         "eta": (0.0, 0.5, "linear"),
     }
 
-    def _reset_state(self) -> None:
-        g = self.gains
-        self.filter = ImpedanceFilter(g.m_kg, g.b_n_s_per_m, 0.0, self.dt_s, g.discretization)
-        self.phi = 0.0
-        self.e_f_prev = 0.0
+    def __init__(self, gains: JungHsiaBonitzGains, num_envs: int = 1):
+        super().__init__(gains, num_envs)
+        n = self.num_envs
+        self.filter = ImpedanceFilter(n, gains.discretization)
+        self.phi_m_per_s = np.zeros(n)  # the adaptive term Phi
+        self.e_f_prev = np.zeros(n)
 
-    def compute_x_dc(self, obs: np.ndarray) -> float:
+    def _reset_rows(self, ids: np.ndarray) -> None:
         g = self.gains
-        e_f = obs_value(obs, "e_f_n")
-        if not self._start_filter_at_tool(obs):
-            self.phi += g.eta * self.e_f_prev / g.b_n_s_per_m  # Phi(t) = Phi(t-T) + eta e_f(t-T) / b
-        self.e_f_prev = e_f
-        return self.filter.step(-e_f - g.b_n_s_per_m * self.phi)
+        self.filter.reset(ids, 0.0, 0.0)
+        self.filter.set_params(ids, g.m_kg, g.b_n_s_per_m, 0.0, self.dt_s)
+        self.phi_m_per_s[ids] = self.e_f_prev[ids] = 0.0
 
-    def trace(self) -> dict[str, float]:
-        return {"x_dc_m": self.x_dc, "phi_m_per_s": self.phi, "x_dc_rate_m_per_s": float(self.filter.v)}
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        g = self.gains
+        e_f = column(obs, "e_f_n")
+        later = ~self._start_filter_at_tool(ids, obs)
+        phi = self.phi_m_per_s[ids]
+        with np.errstate(all="ignore"):
+            # Phi(t) = Phi(t-T) + eta e_f(t-T) / b
+            phi = np.where(later, phi + g.eta * self.e_f_prev[ids] / g.b_n_s_per_m, phi)
+            w = -e_f - g.b_n_s_per_m * phi
+        self.phi_m_per_s[ids] = phi
+        self.e_f_prev[ids] = e_f
+        return self.filter.step(ids, w)
+
+    def trace_rows(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        return {"x_dc_m": self.x_dc[ids], "phi_m_per_s": self.phi_m_per_s[ids],
+                "x_dc_rate_m_per_s": self.filter.v[ids]}

@@ -35,7 +35,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from baselines.controller import Controller, Gains, obs_value
+from baselines.controller import Controller, Gains, column
 from baselines.impedance_filter import DISCRETIZATIONS, ImpedanceFilter
 from fti_env.validation import ConfigError, choice, non_negative, positive
 
@@ -90,10 +90,10 @@ def sampled_equivalent_gains(gains: LeeBussGains, k_e_nominal_n_per_m: float) ->
 
 
 class LeeBuss(Controller):
+    """The law over ``num_envs`` rows; each row may run its own gains (:meth:`set_gains`, gain scheduling)."""
+
     name = "lee_buss"
     GAINS = LeeBussGains
-    k_t = math.nan  # k(t) of the last step (N/m), NaN until then
-    alpha = 0.0  # alpha = k_f e_f + k_v de_f/dt of the last step (N)
     PRESETS = {
         "paper": PAPER_GAINS,
         # the paper's gains with k0 k_v de_f/dt moved into the damping at the paper's wall (k_e = 1e4 N/m):
@@ -109,29 +109,46 @@ class LeeBuss(Controller):
         "k_v_s": (1.0e-8, 1.0e-2, "log"),
     }
 
-    def _reset_state(self) -> None:
-        g = self.gains
-        self.filter = ImpedanceFilter(g.m_kg, g.b_n_s_per_m, 0.0, self.dt_s, g.discretization)
-        self.k_t = math.nan
-        self.alpha = 0.0
+    def __init__(self, gains: LeeBussGains, num_envs: int = 1):
+        super().__init__(gains, num_envs)
+        n = self.num_envs
+        self.filter = ImpedanceFilter(n, gains.discretization)
+        # each row's gains in force
+        self.k0_n_per_m, self.k_f, self.k_v_s, self.b_n_s_per_m = (np.full(n, math.nan) for _ in range(4))
+        self.k_t = np.full(n, math.nan)  # k(t) of the last step (N/m), NaN until then
+        self.alpha = np.zeros(n)  # alpha = k_f e_f + k_v de_f/dt of the last step (N)
 
-    def set_gains(self, gains: LeeBussGains) -> None:
-        """Change gains mid-episode (gain scheduling); the filter state is kept."""
-        x, v = self.filter.x, self.filter.v
-        self.gains = gains
-        self.filter = ImpedanceFilter(gains.m_kg, gains.b_n_s_per_m, 0.0, self.dt_s, gains.discretization)
-        self.filter.reset(x, v)
+    def _reset_rows(self, ids: np.ndarray) -> None:
+        self.filter.reset(ids, 0.0, 0.0)
+        self.set_gains(self.gains, ids)
+        self.k_t[ids] = math.nan
+        self.alpha[ids] = 0.0
 
-    def compute_x_dc(self, obs: np.ndarray) -> float:
-        g = self.gains
-        self._start_filter_at_tool(obs)
-        f = obs_value(obs, "f_n")
-        self.alpha = g.k_f * obs_value(obs, "e_f_n") + g.k_v_s * obs_value(obs, "de_f_dt_n_per_s")
-        k_x_dc = g.k0_n_per_m * self.alpha  # the product k(t) x_dc, eqs. (8)-(9)
-        x_dc = self.filter.step(f - k_x_dc)
+    def set_gains(self, gains: LeeBussGains, ids: np.ndarray | None = None) -> None:
+        """Change the gains of rows ``ids`` (default every row, and then ``self.gains``) mid-episode (gain
+        scheduling); the filter state is kept."""
+        if gains.discretization != self.filter.discretization:
+            raise ConfigError(f"gains.discretization: this law's filter is {self.filter.discretization!r}, "
+                              f"got {gains.discretization!r}")
+        if ids is None:
+            self.gains, ids = gains, np.arange(self.num_envs)
+        self.set_gain_values(ids, gains.m_kg, gains.k0_n_per_m, gains.k_f, gains.k_v_s, gains.b_n_s_per_m)
+
+    def set_gain_values(self, ids: np.ndarray, m_kg, k0_n_per_m, k_f, k_v_s, b_n_s_per_m) -> None:
+        """:meth:`set_gains` of rows ``ids`` from the gains' values (one value, or one per row)."""
+        self.k0_n_per_m[ids], self.k_f[ids], self.k_v_s[ids], self.b_n_s_per_m[ids] = k0_n_per_m, k_f, k_v_s, b_n_s_per_m
+        self.filter.set_params(ids, m_kg, b_n_s_per_m, 0.0, self.dt_s)
+
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        self._start_filter_at_tool(ids, obs)
+        alpha = self.k_f[ids] * column(obs, "e_f_n") + self.k_v_s[ids] * column(obs, "de_f_dt_n_per_s")
+        k_x_dc = self.k0_n_per_m[ids] * alpha  # the product k(t) x_dc, eqs. (8)-(9)
+        x_dc = self.filter.step(ids, column(obs, "f_n") - k_x_dc)
         # k(t) as the paper would plot it: the stiffness that produced this step's product
-        self.k_t = k_x_dc / x_dc if abs(x_dc) > K_GUARD_M else math.nan
+        with np.errstate(divide="ignore", invalid="ignore"):
+            self.k_t[ids] = np.where(np.abs(x_dc) > K_GUARD_M, k_x_dc / x_dc, math.nan)
+        self.alpha[ids] = alpha
         return x_dc
 
-    def trace(self) -> dict[str, float]:
-        return {"x_dc_m": self.x_dc, "k_t_n_per_m": self.k_t, "alpha": self.alpha}
+    def trace_rows(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        return {"x_dc_m": self.x_dc[ids], "k_t_n_per_m": self.k_t[ids], "alpha": self.alpha[ids]}

@@ -19,7 +19,7 @@ import dataclasses
 
 import numpy as np
 
-from baselines.controller import Controller, Gains, obs_value
+from baselines.controller import Controller, Gains, column
 from baselines.impedance_filter import ImpedanceFilter
 from fti_env.validation import positive
 
@@ -41,10 +41,15 @@ class PureImpedance(Controller):
     GAINS = PureImpedanceGains
     PRESETS = {"paper": PureImpedanceGains()}
 
-    def _reset_state(self) -> None:
-        g = self.gains
-        self.filter = ImpedanceFilter(g.m_kg, g.b_n_s_per_m, g.k_n_per_m, self.dt_s)
+    def __init__(self, gains: PureImpedanceGains, num_envs: int = 1):
+        super().__init__(gains, num_envs)
+        self.filter = ImpedanceFilter(self.num_envs)
 
-    def compute_x_dc(self, obs: np.ndarray) -> float:
-        self._start_filter_at_tool(obs)
-        return self.filter.step(obs_value(obs, "f_n"))
+    def _reset_rows(self, ids: np.ndarray) -> None:
+        g = self.gains
+        self.filter.reset(ids, 0.0, 0.0)
+        self.filter.set_params(ids, g.m_kg, g.b_n_s_per_m, g.k_n_per_m, self.dt_s)
+
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        self._start_filter_at_tool(ids, obs)
+        return self.filter.step(ids, column(obs, "f_n"))

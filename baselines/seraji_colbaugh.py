@@ -96,7 +96,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from baselines.controller import Controller, Gains, obs_value
+from baselines.controller import Controller, Gains, column
 from baselines.impedance_filter import DISCRETIZATIONS, ImpedanceFilter
 from fti_env.validation import choice, non_negative, positive
 
@@ -143,51 +143,69 @@ class SerajiColbaugh(Controller):
         "q_c_n_sqrt_s": (1.0, 1.0e4, "log"),
     }
 
-    def _reset_state(self) -> None:
+    def __init__(self, gains: SerajiColbaughGains, num_envs: int = 1):
+        super().__init__(gains, num_envs)
+        n = self.num_envs
+        self.filter = ImpedanceFilter(n, gains.discretization)  # e = x_c - x_r
+        self.p0_diag = np.array([gains.sigma_k0_n_per_m**2, gains.sigma_c0_n**2])
+        self.P = np.zeros((n, 2, 2))  # each row's RLS covariance
+        self.theta = np.zeros((n, 2))  # each row's [k_e_hat, c_hat]
+        self.x0 = np.full(n, math.nan)  # set from the first observation
+        self.x_r = np.full(n, math.nan)
+
+    def _reset_rows(self, ids: np.ndarray) -> None:
         g = self.gains
-        self.filter = ImpedanceFilter(g.m_kg, g.b_n_s_per_m, g.k_n_per_m, self.dt_s, g.discretization)
-        self.p0_diag = np.array([g.sigma_k0_n_per_m**2, g.sigma_c0_n**2])
-        self.P = np.diag(self.p0_diag)
+        self.filter.reset(ids, 0.0, 0.0)
+        self.filter.set_params(ids, g.m_kg, g.b_n_s_per_m, g.k_n_per_m, self.dt_s)
         self.Q = self.dt_s * np.diag([g.q_k_n_per_m_sqrt_s**2, g.q_c_n_sqrt_s**2])
-        self.theta = np.array([g.k_e0_n_per_m, 0.0])
-        self.x0 = math.nan  # set from the first observation
-        self.x_r = math.nan
+        self.P[ids] = np.diag(self.p0_diag)
+        self.theta[ids] = [g.k_e0_n_per_m, 0.0]
+        self.x0[ids] = self.x_r[ids] = math.nan
 
-    def _rls_update(self, x: float, f: float) -> None:
+    def _rls_update(self, ids: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
+        """One RLS step of rows ``ids``; the 2x2 products as stacked matrix products."""
         g = self.gains
-        phi = np.array([x - self.x0, 1.0])
-        p_phi = self.P @ phi
-        gain = p_phi / (g.sigma_f_n**2 + phi @ p_phi)
-        self.theta = self.theta + gain * (f - phi @ self.theta)
-        self.P = self.P - np.outer(gain, p_phi) + self.Q
-        scale = float(np.max(np.diag(self.P) / self.p0_diag))
-        if scale > 1.0:
-            self.P /= scale
-        self.theta[0] = max(self.theta[0], g.k_e_min_n_per_m)
+        phi = np.stack([x - self.x0[ids], np.ones(len(ids))], axis=1)[:, :, None]  # (rows, 2, 1)
+        phi_t = phi.transpose(0, 2, 1)
+        P, theta = self.P[ids], self.theta[ids][:, :, None]
+        p_phi = P @ phi
+        gain = p_phi / (g.sigma_f_n**2 + phi_t @ p_phi)
+        theta = theta + gain * (f[:, None, None] - phi_t @ theta)
+        P = P - gain * p_phi.transpose(0, 2, 1) + self.Q
+        scale = np.max(np.diagonal(P, axis1=1, axis2=2) / self.p0_diag, axis=1)
+        big = scale > 1.0
+        P[big] /= scale[big, None, None]
+        theta[:, 0, 0] = np.maximum(theta[:, 0, 0], g.k_e_min_n_per_m)
+        self.P[ids], self.theta[ids] = P, theta[:, :, 0]
 
     @property
-    def k_e_hat(self) -> float:
-        return float(self.theta[0])
+    def k_e_hat(self) -> np.ndarray:
+        return self.theta[:, 0]
 
     @property
-    def x_e_hat(self) -> float:
-        return float(self.x0 - self.theta[1] / self.theta[0])
+    def x_e_hat(self) -> np.ndarray:
+        return self.x0 - self.theta[:, 1] / self.theta[:, 0]
 
-    def compute_x_dc(self, obs: np.ndarray) -> float:
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
         g = self.gains
-        x, f = obs_value(obs, "x_m"), obs_value(obs, "f_n")
-        if math.isnan(self.x0):
-            self.x0 = x
-            self.theta[1] = f  # c = k_e (x_0 - x_e) = f(0) is exact at the start
-        else:
-            if f > g.f_contact_n:
-                self._rls_update(x, f)
-            elif x > self.x_e_hat:  # no contact means x <= x_e: project the estimate onto that constraint
-                self.theta[1] = self.theta[0] * (self.x0 - x)
-        self.x_r = self.x_e_hat + obs_value(obs, "f_d_n") / self.k_e_hat
-        e = self.filter.step(obs_value(obs, "e_f_n"))
-        return obs_value(obs, "x_d_m") - (self.x_r + e)
+        x, f = column(obs, "x_m"), column(obs, "f_n")
+        first = np.isnan(self.x0[ids])
+        if first.any():
+            self.x0[ids[first]] = x[first]
+            self.theta[ids[first], 1] = f[first]  # c = k_e (x_0 - x_e) = f(0) is exact at the start
+        rls = ~first & (f > g.f_contact_n)
+        if rls.any():
+            self._rls_update(ids[rls], x[rls], f[rls])
+        # no contact means x <= x_e: project the estimate onto that constraint
+        out = ~first & ~rls & (x > self.x_e_hat[ids])
+        if out.any():
+            j = ids[out]
+            self.theta[j, 1] = self.theta[j, 0] * (self.x0[j] - x[out])
+        x_r = self.x_e_hat[ids] + column(obs, "f_d_n") / self.k_e_hat[ids]
+        self.x_r[ids] = x_r
+        e = self.filter.step(ids, column(obs, "e_f_n"))
+        return column(obs, "x_d_m") - (x_r + e)
 
-    def trace(self) -> dict[str, float]:
-        return {"x_dc_m": self.x_dc, "k_e_hat_n_per_m": self.k_e_hat, "x_e_hat_m": self.x_e_hat,
-                "x_r_m": self.x_r, "e_m": self.filter.x}
+    def trace_rows(self, ids: np.ndarray) -> dict[str, np.ndarray]:
+        return {"x_dc_m": self.x_dc[ids], "k_e_hat_n_per_m": self.k_e_hat[ids], "x_e_hat_m": self.x_e_hat[ids],
+                "x_r_m": self.x_r[ids], "e_m": self.filter.x[ids]}

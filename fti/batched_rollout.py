@@ -9,10 +9,9 @@ until the batch's longest episode ends. Each step's info is recorded as whole ro
 (one copy per key per step, into a (steps + 1, N) buffer per key); each episode's
 trace is its column, cut at its length.
 
-Controllers: the controllers of one law and gains that has a batched form
-(:func:`baselines.batched_laws.batched_law`: the scalar law's arithmetic elementwise,
-the same bits, checked against the scalar ``act`` and ``trace`` in its tests) act
-together, one numpy call per operation for all of them; so do the episodes of one
+Controllers: the controllers of one law and gains act together as that law built
+with one row per episode (:class:`baselines.controller.Controller`: one numpy call
+per operation for all of them, a row's numbers those of the law alone); so do the episodes of one
 learned policy (:func:`agents.batched_policy.batched_policy`: its schedule batched,
 its decisions on one control step normalised together and predicted row by row, bit
 for bit a ``PolicyController`` per episode); any other controller is its own object,
@@ -26,7 +25,7 @@ import numpy as np
 
 from agents.batched_policy import batched_policy
 from agents.policy_controller import PolicyController
-from baselines.batched_laws import batched_law
+from baselines.controller import Controller
 from fti.rollout import INFO_KEYS, Trace
 from fti_env.scenario import Scenario
 from fti_env.validation import ConfigError
@@ -34,13 +33,14 @@ from fti_env.vector_env import ForceTrackingVectorEnv
 
 
 class _PerEnv:
-    """Controllers without a batched law: one ``act`` (and ``trace``) call each per step."""
+    """Controllers that are not a :class:`baselines.controller.Controller` nor a learned policy: one ``act``
+    (and ``trace``) call each per step."""
 
     def __init__(self, controllers: list):
         self.controllers = controllers
         self.has_trace = any(hasattr(c, "trace") for c in controllers)
 
-    def act(self, idx: np.ndarray, obs: np.ndarray) -> np.ndarray:
+    def act_rows(self, idx: np.ndarray, obs: np.ndarray) -> np.ndarray:
         cs = self.controllers
         return np.array([cs[j].act(o)[0] for j, o in zip(idx.tolist(), obs)], np.float32)
 
@@ -51,9 +51,9 @@ class _PerEnv:
 
 
 def _laws(controllers: list, dt_s: float, x_dc_scale_m: float) -> list[tuple[np.ndarray, object]]:
-    """(member sub-envs, law) pairs: the controllers of one class and gains as one batched law where
-    :func:`baselines.batched_laws.batched_law` has one, the episodes of one learned policy
-    (``PolicyController.batch_key``) as one batched policy (each reset for the episode), the rest one by one."""
+    """(member sub-envs, law) pairs: the controllers of one law and gains as that law with one row per member,
+    the episodes of one learned policy (``PolicyController.batch_key``) as one batched policy (each reset for
+    the episode), the rest one by one."""
     by_law: dict[tuple, list[int]] = {}
     for i, c in enumerate(controllers):
         key = ("policy", *c.batch_key) if isinstance(c, PolicyController) else (type(c), getattr(c, "gains", None))
@@ -61,12 +61,15 @@ def _laws(controllers: list, dt_s: float, x_dc_scale_m: float) -> list[tuple[np.
     laws, rest = [], []
     for members in by_law.values():
         c0 = controllers[members[0]]
-        law = batched_policy(c0, len(members)) if isinstance(c0, PolicyController) else batched_law(c0, len(members))
-        if law is None:
-            rest += members
+        if isinstance(c0, PolicyController):
+            law = batched_policy(c0, len(members))
+        elif isinstance(c0, Controller):
+            law = type(c0)(c0.gains, num_envs=len(members))
         else:
-            law.reset(np.arange(len(members)), dt_s, x_dc_scale_m)
-            laws.append((np.array(members), law))
+            rest += members
+            continue
+        law.reset_rows(np.arange(len(members)), dt_s, x_dc_scale_m)
+        laws.append((np.array(members), law))
     if rest:
         rest.sort()
         laws.append((np.array(rest), _PerEnv([controllers[i] for i in rest])))
@@ -118,7 +121,7 @@ def run_episodes(controllers: list, scenarios: list[Scenario], seeds: list[int],
             idx = np.arange(len(members)) if on.all() else np.flatnonzero(on)
             if len(idx):
                 ids = members[idx]
-                actions[ids, 0] = law.act(idx, obs[ids])
+                actions[ids, 0] = law.act_rows(idx, obs[ids])
                 stepping.append((ids, idx, law))
         obs, rewards, terminated, truncated, info = venv.step_some(actions, live)
         k += 1
@@ -132,7 +135,7 @@ def run_episodes(controllers: list, scenarios: list[Scenario], seeds: list[int],
                         _extra_row(extra, has_extra, key, n_max, n)[k, i] = v
                         has_extra[key][i] = True
             else:
-                for key, v in law.trace(idx).items():
+                for key, v in law.trace_rows(idx).items():
                     _extra_row(extra, has_extra, key, n_max, n)[k, ids] = v
                     has_extra[key][ids] = True
         ended = live & (terminated | truncated)

@@ -27,9 +27,9 @@ SHORT_FAMILY = _short_family()
     ("FTI/GainTuning-v0", {"control_steps_per_decision": 10}),
     ("FTI/GainTuning-v1", {"control_steps_per_decision": 10}),
     ("FTI/GainTuning-v1", {"control_steps_per_decision": 7}),  # the last window of an episode is cut short
-    ("FTI/Residual-v0", {}),  # seraji_colbaugh:tuned (batched)
-    ("FTI/Residual-v0", {"base": "lee_buss:tuned", "control_steps_per_decision": 4}),  # batched
-    ("FTI/Residual-v0", {"base": "admittance_pi:tuned"}),  # no batched form: one scalar schedule per sub-env
+    ("FTI/Residual-v0", {}),  # seraji_colbaugh:tuned
+    ("FTI/Residual-v0", {"base": "lee_buss:tuned", "control_steps_per_decision": 4}),
+    ("FTI/Residual-v0", {"base": "admittance_pi:tuned"}),
 ])
 def test_sub_envs_equal_single_decision_envs(env_id, kwargs):
     n, seed = 4, 9
@@ -63,42 +63,6 @@ def test_sub_envs_equal_single_decision_envs(env_id, kwargs):
                 assert iv[f"_{key}"][i], f"{where}: {key} unset"
                 assert np.array_equal(iv[key][i], value), f"{where}: {key} {iv[key][i]} != {value}"
     assert ends >= n
-
-
-@pytest.mark.parametrize("spec", ["lee_buss:tuned", "seraji_colbaugh:tuned", "seraji_colbaugh:default"])
-def test_batched_laws_equal_the_scalar_laws(spec):
-    """baselines.batched_laws on the observations of N single envs each run by its scalar law: the same actions and
-    trace values at every control step (the scalar law is the reference; sub-envs end at different steps)."""
-    from baselines.batched_laws import batched_law
-    from baselines.jung_hsia_bonitz import JungHsiaBonitz, JungHsiaBonitzGains
-    from baselines.registry import make_controller
-
-    n = 4
-    envs = [gym.make("FTI/ForceTracking-v0", scenario=SHORT_FAMILY).unwrapped for _ in range(n)]
-    laws = [make_controller(spec) for _ in range(n)]
-    batched = batched_law(make_controller(spec), n)
-    obs = np.stack([e.reset(seed=3 + i)[0] for i, e in enumerate(envs)])
-    for law, e in zip(laws, envs):
-        law.reset(e.dt, e.x_dc_scale_m)
-    batched.reset(np.arange(n), envs[0].dt, envs[0].x_dc_scale_m)
-    live = np.ones(n, bool)
-    rng = np.random.default_rng(2)
-    for t in range(200):
-        ids = np.flatnonzero(live)
-        if not len(ids):
-            break
-        got = batched.act(ids, obs[ids])
-        traces = batched.trace(ids)
-        for j, i in enumerate(ids):
-            want = laws[i].act(obs[i])
-            assert got[j] == want[0] and got.dtype == want.dtype, (t, i)
-            for key, value in laws[i].trace().items():
-                assert np.array_equal(traces[key][j], value, equal_nan=True), (t, i, key)
-            # a jitter on the plant's action, so the sub-envs part and some end early
-            o, _, term, trunc, _ = envs[i].step(np.clip(want + rng.normal(0.0, 0.002), -1, 1).astype(np.float32))
-            obs[i] = o
-            live[i] = not (term or trunc)
-    assert batched_law(JungHsiaBonitz(JungHsiaBonitzGains(discretization="euler")), n) is None
 
 
 def test_physics_threads_change_nothing():

@@ -128,20 +128,22 @@ def test_duan_period_is_the_held_damping_ode_solved_by_scipy():
     for phi, v0 in ((2e-3, 4e-3), (-1e-2, 4e-3)):  # b_n = 400 (1 + phi / 5e-3): 560 and -400 N s/m
         ctrl = DuanVariableDamping(g)
         ctrl.reset(dt, 0.2)
-        ctrl._started, ctrl.phi, ctrl.e_f_prev = True, phi, 0.0  # mid-episode state: Phi, no pending update
-        ctrl.filter.reset(0.01, v0)
-        obs = IdealPlant(1e4, F_D, X_D, x_e_m=X_E).reset()  # just contact: f = 0, e_f = 50 N
-        x_dc = ctrl.compute_x_dc(obs)
+        row = np.zeros(1, np.int64)
+        ctrl.started[0], ctrl.phi_m_per_s[0], ctrl.e_f_prev[0] = True, phi, 0.0  # mid-episode: Phi, no update
+        ctrl.filter.reset(row, 0.01, v0)
+        obs = IdealPlant(1e4, F_D, X_D, x_e_m=X_E).reset()[None, :]  # just contact: f = 0, e_f = 50 N
+        x_dc = ctrl.compute_x_dc(row, obs)[0]
         b_n = 400.0 + 400.0 * phi / (v0 + 1e-3)
         w = -F_D
         sol = solve_ivp(lambda t, y: [y[1], (w - b_n * y[1]) / 1.0], (0.0, dt), [0.01, v0], rtol=1e-12, atol=1e-15)
-        assert ctrl.b_t == pytest.approx(b_n, rel=1e-12)
-        assert x_dc == pytest.approx(sol.y[0, -1], rel=1e-9) and ctrl.filter.v == pytest.approx(sol.y[1, -1], rel=1e-9)
+        assert ctrl.b_t[0] == pytest.approx(b_n, rel=1e-12)
+        assert x_dc == pytest.approx(sol.y[0, -1], rel=1e-9)
+        assert ctrl.filter.v[0] == pytest.approx(sol.y[1, -1], rel=1e-9)
         jung = JungHsiaBonitz(JungHsiaBonitzGains(m_kg=1.0, b_n_s_per_m=400.0, eta=0.01))
         jung.reset(dt, 0.2)
-        jung._started, jung.phi, jung.e_f_prev = True, phi, 0.0
-        jung.filter.reset(0.01, v0)
-        assert abs(jung.compute_x_dc(obs) - x_dc) > 1e-6  # 1 um apart after one period: a different law
+        jung.started[0], jung.phi_m_per_s[0], jung.e_f_prev[0] = True, phi, 0.0
+        jung.filter.reset(row, 0.01, v0)
+        assert abs(jung.compute_x_dc(row, obs)[0] - x_dc) > 1e-6  # 1 um apart after one period: a different law
 
 
 def test_duan_diverges_where_jung_converges():
@@ -156,8 +158,8 @@ def test_duan_diverges_where_jung_converges():
     b_min, saturated = math.inf, 0
     for _ in range(N_STEPS):
         obs = plant.step(duan_ctrl.act(obs))
-        b_min = min(b_min, duan_ctrl.b_t)
-        saturated += abs(duan_ctrl.x_dc) >= plant.x_dc_scale_m
+        b_min = min(b_min, duan_ctrl.b_t[0])
+        saturated += abs(duan_ctrl.x_dc[0]) >= plant.x_dc_scale_m
     assert b_min < -1e4 and saturated > 0  # the filter left the action range
 
 

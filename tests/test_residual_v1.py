@@ -115,9 +115,9 @@ def test_fixed_action_hand_computed_boost_and_hand_over():
         else:
             assert f < 0.45 * f_d
             assert infos[j]["action"] != a_law[0]
-            assert math.isclose(sched.x_dc, float(obs[IDX["x_d_m"]]) - (sched.base.x0 + 4.0 * f_d / shadow.k_e_hat),
+            assert math.isclose(sched.x_dc, float(obs[IDX["x_d_m"]]) - (sched.base.x0[0] + 4.0 * f_d / shadow.k_e_hat[0]),
                                 rel_tol=1e-12)
-            assert sched.base.k_e_hat == shadow.k_e_hat  # the law's estimator ran through the boost
+            assert sched.base.k_e_hat[0] == shadow.k_e_hat[0]  # the law's estimator ran through the boost
     assert 1 < decisions <= 50  # one per control step while the boost is on (max_boost_s 0.1 s at 500 Hz)
 
 

@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 from scipy.linalg import expm
 
-from baselines.impedance_filter import ImpedanceFilter
+from baselines.impedance_filter import zoh_matrices
 from baselines.pure_impedance import PureImpedance, PureImpedanceGains
 from fti.plant_checks import SineXc, arm_normal_mass_kg, static_press
 from fti.rollout import run_episode
@@ -133,7 +133,7 @@ def pure_impedance_spectral_radii(gains: PureImpedanceGains, k_e_n_per_m: float,
     """Spectral radius of the sampled pure-impedance loop in contact: (ideal plant x = x_c, 1-DoF inner loop).
 
     Deviations from the equilibrium; the law w_n = f_n = k_e x_n, the filter's exact update
-    (Phi_f, Gamma_f of :class:`baselines.impedance_filter.ImpedanceFilter`). Ideal plant: x_n+1 = -x_dc,n+1,
+    (Phi_f, Gamma_f: :func:`baselines.impedance_filter.zoh_matrices`). Ideal plant: x_n+1 = -x_dc,n+1,
     s = (x_dc, x_dc'), M = Phi_f - Gamma_f k_e [1, 0]. Inner loop: s = (x, x', x_dc, x_dc'), a_n =
     K_v (K_x (-x_dc,n+1 - x_n) - x'_n) held over T, the tool x'' = a - (k_e/Lambda) x exactly over T.
     """
@@ -141,8 +141,7 @@ def pure_impedance_spectral_radii(gains: PureImpedanceGains, k_e_n_per_m: float,
         raise ConfigError(f"gains: expected PureImpedanceGains, got {type(gains).__name__}")
     k_e, t, lam = positive("k_e_n_per_m", k_e_n_per_m), positive("dt_s", dt_s), positive("lambda_kg", lambda_kg)
     kx, kv = positive("k_x_per_s", k_x_per_s), positive("k_v_per_s", k_v_per_s)
-    flt = ImpedanceFilter(gains.m_kg, gains.b_n_s_per_m, gains.k_n_per_m, t)
-    phi_f, gam_f = flt.phi, flt.gamma
+    phi_f, gam_f = zoh_matrices(gains.m_kg, gains.b_n_s_per_m, gains.k_n_per_m, t)
     ideal = phi_f - np.outer(gam_f, [k_e, 0.0])
     aug = np.zeros((3, 3))
     aug[:2, :2] = [[0.0, t], [-k_e / lam * t, 0.0]]

@@ -118,18 +118,19 @@ def filter_matrices(m_kg: float, b_n_s_per_m: float, dt_s: float, discretization
     The update is linear, so probing it with unit states and a unit input gives the
     exact matrices the controller uses: [x, v]_n+1 = Phi [x, v]_n + Gamma w_n.
     """
-    flt = ImpedanceFilter(positive("m_kg", m_kg), positive("b_n_s_per_m", b_n_s_per_m), 0.0,
-                          positive("dt_s", dt_s), choice("discretization", discretization, DISCRETIZATIONS))
+    flt = ImpedanceFilter(1, choice("discretization", discretization, DISCRETIZATIONS))
+    row = np.zeros(1, np.int64)
+    flt.set_params(row, positive("m_kg", m_kg), positive("b_n_s_per_m", b_n_s_per_m), 0.0, positive("dt_s", dt_s))
     phi = np.zeros((2, 2))
     for j in range(2):
         state = [0.0, 0.0]
         state[j] = 1.0
-        flt.reset(*state)
-        flt.step(0.0)
-        phi[:, j] = (flt.x, flt.v)
-    flt.reset(0.0, 0.0)
-    flt.step(1.0)
-    return phi, np.array([flt.x, flt.v])
+        flt.reset(row, *state)
+        flt.step(row, np.zeros(1))
+        phi[:, j] = (flt.x[0], flt.v[0])
+    flt.reset(row, 0.0, 0.0)
+    flt.step(row, np.ones(1))
+    return phi, np.array([flt.x[0], flt.v[0]])
 
 
 
@@ -262,7 +263,7 @@ def simulate_ideal(gains: LeeBussGains, k_e_n_per_m: float, dt_s: float, x_d_m: 
     for _ in range(int(n_steps)):
         obs = plant.step(ctrl.act(obs))
         rows.append((obs[IDX["f_n"]], obs[IDX["e_f_n"]], obs[IDX["de_f_dt_n_per_s"]], obs[IDX["x_dc_m"]],
-                     ctrl.filter.x, ctrl.filter.v))
+                     ctrl.filter.x[0], ctrl.filter.v[0]))
     a = np.array(rows, dtype=np.float64)
     return {"f_n": a[:, 0], "e_f_n": a[:, 1], "de_f_dt_n_per_s": a[:, 2], "x_dc_m": a[:, 3],
             "filter_x_m": a[:, 4], "filter_v_m_per_s": a[:, 5]}
