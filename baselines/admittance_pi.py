@@ -87,15 +87,13 @@ class AdmittancePI(Controller):
         self.x_c0[ids] = self.x_c[ids] = math.nan
         self.integral[ids] = 0.0
 
-    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray, first: np.ndarray | None) -> np.ndarray:
         g = self.gains
-        first = np.isnan(self.x_c0[ids])
-        if first.any():
+        if first is not None:
             self.x_c0[ids[first]] = column(obs[first], "x_m")
         e_f = column(obs, "e_f_n")
-        with np.errstate(all="ignore"):
-            integral = self.integral[ids] + self.dt_s * e_f
-            x_c = self.x_c0[ids] + g.k_p_m_per_n * e_f + g.k_i_m_per_n_s * integral
+        integral = self.integral[ids] + self.dt_s * e_f
+        x_c = self.x_c0[ids] + g.k_p_m_per_n * e_f + g.k_i_m_per_n_s * integral
         self.integral[ids], self.x_c[ids] = integral, x_c
         return column(obs, "x_d_m") - x_c
 

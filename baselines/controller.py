@@ -10,7 +10,8 @@ gives its internal signals. The same on rows ``ids`` (an index array) of (N, obs
 observations: :meth:`Controller.reset_rows`, :meth:`Controller.act_rows`,
 :meth:`Controller.trace_rows`. A law writes :meth:`Controller.compute_x_dc` (and
 ``_reset_rows``, ``trace_rows``) once, on rows; a row's numbers never depend on N
-or on the other rows. Gains are a frozen, validated dataclass, one set for every
+or on the other rows. A diverging law overflows to inf and NaN as IEEE arithmetic
+does, without floating-point warnings. Gains are a frozen, validated dataclass, one set for every
 row; named presets live in ``PRESETS``, and ``tuned`` in ``configs/tuned/``
 (:mod:`baselines.tuned_gains`).
 """
@@ -61,6 +62,7 @@ class Controller(ABC):
         self.x_dc_scale_m = 0.2
         self.x_dc = np.zeros(self.num_envs)  # each row's last x_dc (m)
         self.started = np.zeros(self.num_envs, bool)  # each row's episode has had its first step
+        self._starting = True  # some row has not had its first step yet
 
     @classmethod
     def presets(cls) -> dict[str, Gains]:
@@ -102,6 +104,7 @@ class Controller(ABC):
         self.x_dc_scale_m = float(x_dc_scale_m)
         self.x_dc[ids] = 0.0
         self.started[ids] = False
+        self._starting = True
         self._reset_rows(ids)
 
     def _reset_rows(self, ids: np.ndarray) -> None:
@@ -109,38 +112,45 @@ class Controller(ABC):
 
     def act_rows(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
         """The actions in [-1, 1] (float32, one per row) of rows ``ids`` from their observations (one row each)."""
-        x_dc = self.compute_x_dc(ids, obs)
-        self.x_dc[ids] = x_dc
-        self.started[ids] = True
-        return unit_action(x_dc, self.x_dc_scale_m)
+        first = None
+        if self._starting:
+            first = ~self.started[ids]
+            self.started[ids] = True
+            self._starting = not self.started.all()
+            if not first.any():
+                first = None
+        obs = np.asarray(obs, np.float64)  # the float32 observations, exactly
+        with np.errstate(all="ignore"):
+            x_dc = self.compute_x_dc(ids, obs, first)
+            self.x_dc[ids] = x_dc
+            return unit_action(x_dc, self.x_dc_scale_m)
 
     @abstractmethod
-    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
-        """The compliant offsets x_dc = x_d - x_c (m) of rows ``ids`` for the next control period."""
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray, first: np.ndarray | None) -> np.ndarray:
+        """The compliant offsets x_dc = x_d - x_c (m) of rows ``ids`` for the next control period, from their
+        observations ``obs`` (float64, one row each); ``first`` marks (over ``ids``) the rows at their episode's
+        first step, None where there is none."""
 
     def trace_rows(self, ids: np.ndarray) -> dict[str, np.ndarray]:
         """Internal signals of rows ``ids``, one array per key (override)."""
         return {"x_dc_m": self.x_dc[ids]}
 
-    def _start_filter_at_tool(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
-        """On an episode's first step, put the row of ``self.filter`` at rest at x_dc = x_d - x: the compliant
-        trajectory starts at the tool (bumpless), as x = x_c in the paper's ideal loop. The rows (a mask over
-        ``ids``) for which this is the first step."""
-        first = ~self.started[ids]
-        if first.any():
+    def _start_filter_at_tool(self, ids: np.ndarray, obs: np.ndarray, first: np.ndarray | None) -> None:
+        """On an episode's first step (rows ``first`` of ``ids``), put the row of ``self.filter`` at rest at
+        x_dc = x_d - x: the compliant trajectory starts at the tool (bumpless), as x = x_c in the paper's ideal
+        loop."""
+        if first is not None:
             self.filter.reset(ids[first], column(obs[first], "x_d_m") - column(obs[first], "x_m"), 0.0)
-        return first
 
 
 ROW0 = np.zeros(1, np.int64)  # the one row of a single episode
 
 
 def column(obs: np.ndarray, name: str) -> np.ndarray:
-    """One named field of each observation row, as float64."""
-    return obs[:, IDX[name]].astype(np.float64)
+    """One named field of each observation row (float64 rows: a view)."""
+    return obs[:, IDX[name]]
 
 
 def unit_action(x_dc_m: np.ndarray, x_dc_scale_m: float) -> np.ndarray:
-    """The env's actions x_dc / x_dc_scale_m clipped to [-1, 1], float32; NaN gives -1."""
-    a = x_dc_m / x_dc_scale_m
-    return np.where(a > -1.0, np.minimum(a, 1.0), -1.0).astype(np.float32)
+    """The env's actions x_dc / x_dc_scale_m clipped to [-1, 1], float32; NaN gives -1 (``fmax`` drops it)."""
+    return np.fmax(np.minimum(x_dc_m / x_dc_scale_m, 1.0), -1.0).astype(np.float32)

@@ -120,15 +120,14 @@ class DuanVariableDamping(Controller):
         self.phi_m_per_s[ids] = self.e_f_prev[ids] = 0.0
         self.b_t[ids] = g.b_n_s_per_m
 
-    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray, first: np.ndarray | None) -> np.ndarray:
         g = self.gains
         e_f = column(obs, "e_f_n")
-        later = ~self._start_filter_at_tool(ids, obs)
+        self._start_filter_at_tool(ids, obs, first)
         phi, v = self.phi_m_per_s[ids], self.filter.v[ids]
-        with np.errstate(all="ignore"):
-            # Phi(t) = Phi(t-T) + sigma e_f(t-T) / b
-            phi = np.where(later, phi + g.sigma * self.e_f_prev[ids] / g.b_n_s_per_m, phi)
-            b_t = g.b_n_s_per_m + g.b_n_s_per_m * phi / (v + np.copysign(g.eps_m_per_s, v))
+        phi_next = phi + g.sigma * self.e_f_prev[ids] / g.b_n_s_per_m  # Phi(t) = Phi(t-T) + sigma e_f(t-T) / b
+        phi = phi_next if first is None else np.where(first, phi, phi_next)
+        b_t = g.b_n_s_per_m + g.b_n_s_per_m * phi / (v + np.copysign(g.eps_m_per_s, v))
         self.phi_m_per_s[ids], self.e_f_prev[ids], self.b_t[ids] = phi, e_f, b_t
         return self.filter.step_damped(ids, -e_f, b_t)
 

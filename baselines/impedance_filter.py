@@ -57,8 +57,7 @@ class ImpedanceFilter:
         self.discretization = choice("discretization", discretization, DISCRETIZATIONS)
         self.x, self.v = np.zeros(n), np.zeros(n)
         self.m, self.b, self.k, self.dt = (np.full(n, math.nan) for _ in range(4))
-        self.phi = np.full((2, 2, n), math.nan)  # phi[:, :, i]: row i's Phi
-        self.gamma = np.full((2, n), math.nan)
+        self.zoh = np.full((n, 6), math.nan)  # each row's Phi00, Phi01, Phi10, Phi11, Gamma0, Gamma1
 
     def set_params(self, ids: np.ndarray, m_kg, b_n_s_per_m, k_n_per_m, dt_s: float) -> None:
         """Rows ``ids`` take m, b, k (one value, or one per row) and the period dt_s; their state is kept."""
@@ -67,7 +66,8 @@ class ImpedanceFilter:
         self.m[ids], self.b[ids], self.k[ids], self.dt[ids] = m, b, k, dt_s
         if self.discretization == "zoh":
             for i, m_i, b_i, k_i in zip(np.asarray(ids).tolist(), m.tolist(), b.tolist(), k.tolist()):
-                self.phi[:, :, i], self.gamma[:, i] = zoh_matrices(m_i, b_i, k_i, float(dt_s))
+                phi, gamma = zoh_matrices(m_i, b_i, k_i, float(dt_s))
+                self.zoh[i] = *phi.ravel(), *gamma
 
     def reset(self, ids: np.ndarray, x_m, v_m_per_s=0.0) -> None:
         self.x[ids], self.v[ids] = x_m, v_m_per_s
@@ -75,14 +75,13 @@ class ImpedanceFilter:
     def step(self, ids: np.ndarray, w_n: np.ndarray) -> np.ndarray:
         """Advance rows ``ids`` one period with their inputs w (N) held; returns their new x (m)."""
         x, v = self.x[ids], self.v[ids]
-        with np.errstate(all="ignore"):  # a diverging loop overflows to inf, as IEEE arithmetic does
-            if self.discretization == "zoh":
-                p, g = self.phi[:, :, ids], self.gamma[:, ids]
-                x_new = p[0, 0] * x + p[0, 1] * v + g[0] * w_n
-                v_new = p[1, 0] * x + p[1, 1] * v + g[1] * w_n
-            else:
-                v_new = v + self.dt[ids] * (w_n - self.k[ids] * x - self.b[ids] * v) / self.m[ids]
-                x_new = x + self.dt[ids] * v_new
+        if self.discretization == "zoh":
+            c = self.zoh[ids].T
+            x_new = c[0] * x + c[1] * v + c[4] * w_n
+            v_new = c[2] * x + c[3] * v + c[5] * w_n
+        else:
+            v_new = v + self.dt[ids] * (w_n - self.k[ids] * x - self.b[ids] * v) / self.m[ids]
+            x_new = x + self.dt[ids] * v_new
         self.x[ids], self.v[ids] = x_new, v_new
         return x_new
 
@@ -90,12 +89,11 @@ class ImpedanceFilter:
         """Advance rows ``ids`` (stiffness 0) one period with this period's damping b (one per row, of either
         sign) in place of their own: ZOH by :func:`damped_step`, or one semi-implicit Euler step. Their new x."""
         x, v, m, dt = self.x[ids], self.v[ids], self.m[ids], self.dt[ids]
-        with np.errstate(all="ignore"):
-            if self.discretization == "zoh":
-                x_new, v_new = damped_step(x, v, w_n, m, b_n_s_per_m, dt)
-            else:
-                v_new = v + dt * (w_n - b_n_s_per_m * v) / m
-                x_new = x + dt * v_new
+        if self.discretization == "zoh":
+            x_new, v_new = damped_step(x, v, w_n, m, b_n_s_per_m, dt)
+        else:
+            v_new = v + dt * (w_n - b_n_s_per_m * v) / m
+            x_new = x + dt * v_new
         self.x[ids], self.v[ids] = x_new, v_new
         return x_new
 
@@ -110,16 +108,18 @@ def damped_step(x_m: np.ndarray, v_m_per_s: np.ndarray, w_n: np.ndarray, m_kg: n
     limit (x+ = x + v T + w T^2 / (2 m), v+ = v + w T / m); -a T > 700 (exp overflows: the state
     leaves any range the env accepts) gives inf of the sign of v (of w where v = 0).
     """
-    x, v, w, m, b, dt = np.broadcast_arrays(*(np.asarray(a, np.float64) for a in
-                                              (x_m, v_m_per_s, w_n, m_kg, b_n_s_per_m, dt_s)))
+    x, v, w, m, b, dt = x_m, v_m_per_s, w_n, m_kg, b_n_s_per_m, dt_s
     a = b / m
-    with np.errstate(all="ignore"):
-        q = -np.expm1(-a * dt)
+    a_dt = a * dt
+    with np.errstate(all="ignore"):  # the general formula divides by b = 0, where the limit takes over
+        q = -np.expm1(-a_dt)
         x_new = x + v * q / a + w * (dt - q / a) / b
         v_new = v * (1.0 - q) + w * q / b
-        small = np.abs(a * dt) < 1e-9
+    small, big = np.abs(a_dt) < 1e-9, -a_dt > 700.0
+    if small.any():
         x_new = np.where(small, x + v * dt + w * dt * dt / (2.0 * m), x_new)
         v_new = np.where(small, v + w * dt / m, v_new)
-    big = -a * dt > 700.0
-    inf = np.copysign(math.inf, np.where(v == 0.0, w, v))
-    return np.where(big, inf, x_new), np.where(big, inf, v_new)
+    if big.any():
+        inf = np.copysign(math.inf, np.where(v == 0.0, w, v))
+        x_new, v_new = np.where(big, inf, x_new), np.where(big, inf, v_new)
+    return x_new, v_new

@@ -111,18 +111,16 @@ class JungHsiaBonitz(Controller):
         self.filter.set_params(ids, g.m_kg, g.b_n_s_per_m, 0.0, self.dt_s)
         self.phi_m_per_s[ids] = self.e_f_prev[ids] = 0.0
 
-    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray, first: np.ndarray | None) -> np.ndarray:
         g = self.gains
         e_f = column(obs, "e_f_n")
-        later = ~self._start_filter_at_tool(ids, obs)
+        self._start_filter_at_tool(ids, obs, first)
         phi = self.phi_m_per_s[ids]
-        with np.errstate(all="ignore"):
-            # Phi(t) = Phi(t-T) + eta e_f(t-T) / b
-            phi = np.where(later, phi + g.eta * self.e_f_prev[ids] / g.b_n_s_per_m, phi)
-            w = -e_f - g.b_n_s_per_m * phi
+        phi_next = phi + g.eta * self.e_f_prev[ids] / g.b_n_s_per_m  # Phi(t) = Phi(t-T) + eta e_f(t-T) / b
+        phi = phi_next if first is None else np.where(first, phi, phi_next)
         self.phi_m_per_s[ids] = phi
         self.e_f_prev[ids] = e_f
-        return self.filter.step(ids, w)
+        return self.filter.step(ids, -e_f - g.b_n_s_per_m * phi)
 
     def trace_rows(self, ids: np.ndarray) -> dict[str, np.ndarray]:
         return {"x_dc_m": self.x_dc[ids], "phi_m_per_s": self.phi_m_per_s[ids],

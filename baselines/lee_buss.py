@@ -139,14 +139,13 @@ class LeeBuss(Controller):
         self.k0_n_per_m[ids], self.k_f[ids], self.k_v_s[ids], self.b_n_s_per_m[ids] = k0_n_per_m, k_f, k_v_s, b_n_s_per_m
         self.filter.set_params(ids, m_kg, b_n_s_per_m, 0.0, self.dt_s)
 
-    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
-        self._start_filter_at_tool(ids, obs)
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray, first: np.ndarray | None) -> np.ndarray:
+        self._start_filter_at_tool(ids, obs, first)
         alpha = self.k_f[ids] * column(obs, "e_f_n") + self.k_v_s[ids] * column(obs, "de_f_dt_n_per_s")
         k_x_dc = self.k0_n_per_m[ids] * alpha  # the product k(t) x_dc, eqs. (8)-(9)
         x_dc = self.filter.step(ids, column(obs, "f_n") - k_x_dc)
         # k(t) as the paper would plot it: the stiffness that produced this step's product
-        with np.errstate(divide="ignore", invalid="ignore"):
-            self.k_t[ids] = np.where(np.abs(x_dc) > K_GUARD_M, k_x_dc / x_dc, math.nan)
+        self.k_t[ids] = np.where(np.abs(x_dc) > K_GUARD_M, k_x_dc / x_dc, math.nan)
         self.alpha[ids] = alpha
         return x_dc
 

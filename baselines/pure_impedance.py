@@ -50,6 +50,6 @@ class PureImpedance(Controller):
         self.filter.reset(ids, 0.0, 0.0)
         self.filter.set_params(ids, g.m_kg, g.b_n_s_per_m, g.k_n_per_m, self.dt_s)
 
-    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
-        self._start_filter_at_tool(ids, obs)
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray, first: np.ndarray | None) -> np.ndarray:
+        self._start_filter_at_tool(ids, obs, first)
         return self.filter.step(ids, column(obs, "f_n"))

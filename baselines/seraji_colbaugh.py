@@ -163,20 +163,20 @@ class SerajiColbaugh(Controller):
         self.x0[ids] = self.x_r[ids] = math.nan
 
     def _rls_update(self, ids: np.ndarray, x: np.ndarray, f: np.ndarray) -> None:
-        """One RLS step of rows ``ids``; the 2x2 products as stacked matrix products."""
+        """One RLS step of rows ``ids``, phi = [x - x_0, 1], written out entry by entry."""
         g = self.gains
-        phi = np.stack([x - self.x0[ids], np.ones(len(ids))], axis=1)[:, :, None]  # (rows, 2, 1)
-        phi_t = phi.transpose(0, 2, 1)
-        P, theta = self.P[ids], self.theta[ids][:, :, None]
-        p_phi = P @ phi
-        gain = p_phi / (g.sigma_f_n**2 + phi_t @ p_phi)
-        theta = theta + gain * (f[:, None, None] - phi_t @ theta)
-        P = P - gain * p_phi.transpose(0, 2, 1) + self.Q
-        scale = np.max(np.diagonal(P, axis1=1, axis2=2) / self.p0_diag, axis=1)
+        P, theta = self.P[ids], self.theta[ids]
+        dx = x - self.x0[ids]
+        p_phi = P[:, :, 0] * dx[:, None] + P[:, :, 1]  # P phi
+        gain = p_phi / (g.sigma_f_n**2 + (dx * p_phi[:, 0] + p_phi[:, 1]))[:, None]  # / (sigma_f^2 + phi' P phi)
+        theta = theta + gain * (f - (dx * theta[:, 0] + theta[:, 1]))[:, None]
+        P = P - gain[:, :, None] * p_phi[:, None, :] + self.Q
+        scale = np.maximum(P[:, 0, 0] / self.p0_diag[0], P[:, 1, 1] / self.p0_diag[1])
         big = scale > 1.0
-        P[big] /= scale[big, None, None]
-        theta[:, 0, 0] = np.maximum(theta[:, 0, 0], g.k_e_min_n_per_m)
-        self.P[ids], self.theta[ids] = P, theta[:, :, 0]
+        if big.any():
+            P[big] /= scale[big, None, None]
+        theta[:, 0] = np.maximum(theta[:, 0], g.k_e_min_n_per_m)
+        self.P[ids], self.theta[ids] = P, theta
 
     @property
     def k_e_hat(self) -> np.ndarray:
@@ -186,18 +186,18 @@ class SerajiColbaugh(Controller):
     def x_e_hat(self) -> np.ndarray:
         return self.x0 - self.theta[:, 1] / self.theta[:, 0]
 
-    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray) -> np.ndarray:
+    def compute_x_dc(self, ids: np.ndarray, obs: np.ndarray, first: np.ndarray | None) -> np.ndarray:
         g = self.gains
         x, f = column(obs, "x_m"), column(obs, "f_n")
-        first = np.isnan(self.x0[ids])
-        if first.any():
+        rls = f > g.f_contact_n
+        out = ~rls & (x > self.x_e_hat[ids])  # no contact means x <= x_e: project the estimate onto that
+        if first is not None:
             self.x0[ids[first]] = x[first]
             self.theta[ids[first], 1] = f[first]  # c = k_e (x_0 - x_e) = f(0) is exact at the start
-        rls = ~first & (f > g.f_contact_n)
+            rls &= ~first
+            out &= ~first
         if rls.any():
             self._rls_update(ids[rls], x[rls], f[rls])
-        # no contact means x <= x_e: project the estimate onto that constraint
-        out = ~first & ~rls & (x > self.x_e_hat[ids])
         if out.any():
             j = ids[out]
             self.theta[j, 1] = self.theta[j, 0] * (self.x0[j] - x[out])
