@@ -15,7 +15,7 @@ index array) and their rows: ``reset(ids, obs, dt_s, x_dc_scale_m) -> features``
 ``decide(ids, actions)``, ``act(ids, obs) -> plant actions`` (float32, one per
 sub-env), ``observe(ids, obs)``, ``features(ids)`` and ``trace(ids) -> {key: array}``;
 and ``n``, ``observation_shape``, ``action_shape``. :class:`PerEnvSchedules` gives
-that interface to N scalar schedules (a residual over a base that is not a classical law).
+that interface to N scalar schedules (a schedule kind without a batched form).
 """
 
 from __future__ import annotations
@@ -324,16 +324,15 @@ class PerEnvSchedules:
         return {key: np.array([r[key] for r in rows]) for key in rows[0]} if rows else {}
 
 
-def _rows_of(law, num_envs: int):
-    """The classical law ``law`` (same class and gains) with ``num_envs`` rows, or None for any other base."""
-    return type(law)(law.gains, num_envs=num_envs) if isinstance(law, Controller) else None
+def _rows_of(law: Controller, num_envs: int) -> Controller:
+    """The classical law ``law`` (same class and gains) with ``num_envs`` rows."""
+    return type(law)(law.gains, num_envs=num_envs)
 
 
-def residual(num_envs: int, make_scalar: Callable[[], object]):
-    """The batched residual schedule if its base is a classical law, else N scalar ones."""
+def residual(num_envs: int, make_scalar: Callable[[], object]) -> BatchedResidual:
+    """The batched residual schedule of ``make_scalar()``'s kind and base law."""
     scalar = make_scalar()
-    law = _rows_of(scalar.base, num_envs)
-    return PerEnvSchedules(num_envs, make_scalar) if law is None else BatchedResidual(num_envs, scalar, law)
+    return BatchedResidual(num_envs, scalar, _rows_of(scalar.base, num_envs))
 
 
 class BatchedDirect:
@@ -466,7 +465,7 @@ class BatchedBoost:
 
 def for_schedule(num_envs: int, scalar, make_scalar: Callable[[], object]):
     """The batched form of scalar schedule ``scalar``'s kind and parameters over ``num_envs`` sub-envs; N scalar
-    ones (``make_scalar()`` each) where there is none (a base law without a batched form, an unknown kind)."""
+    ones (``make_scalar()`` each) where there is none (an unknown kind)."""
     from agents.direct import DirectSchedule
     from agents.residual_v0 import ResidualSchedule
     from agents.residual_v1 import BoostSchedule
@@ -481,7 +480,5 @@ def for_schedule(num_envs: int, scalar, make_scalar: Callable[[], object]):
     if kind is ResidualSchedule:
         return residual(num_envs, make_scalar)
     if kind is BoostSchedule:
-        law = _rows_of(scalar.base, num_envs)
-        if law is not None:
-            return BatchedBoost(num_envs, scalar, law)
+        return BatchedBoost(num_envs, scalar, _rows_of(scalar.base, num_envs))
     return PerEnvSchedules(num_envs, make_scalar)

@@ -116,8 +116,8 @@ class Controller(ABC):
         if self._starting:
             first = ~self.started[ids]
             self.started[ids] = True
-            self._starting = not self.started.all()
-            if not first.any():
+            self._starting = np.count_nonzero(self.started) < self.num_envs
+            if not np.count_nonzero(first):
                 first = None
         obs = np.asarray(obs, np.float64)  # the float32 observations, exactly
         with np.errstate(all="ignore"):
@@ -144,6 +144,7 @@ class Controller(ABC):
 
 
 ROW0 = np.zeros(1, np.int64)  # the one row of a single episode
+ROW0.flags.writeable = False
 
 
 def column(obs: np.ndarray, name: str) -> np.ndarray:
@@ -153,4 +154,4 @@ def column(obs: np.ndarray, name: str) -> np.ndarray:
 
 def unit_action(x_dc_m: np.ndarray, x_dc_scale_m: float) -> np.ndarray:
     """The env's actions x_dc / x_dc_scale_m clipped to [-1, 1], float32; NaN gives -1 (``fmax`` drops it)."""
-    return np.fmax(np.minimum(x_dc_m / x_dc_scale_m, 1.0), -1.0).astype(np.float32)
+    return np.fmax(np.minimum(x_dc_m / x_dc_scale_m, 1.0), -1.0, dtype=np.float32)

@@ -55,9 +55,19 @@ class ImpedanceFilter:
     def __init__(self, num_rows: int, discretization: str = "zoh"):
         n = num_rows
         self.discretization = choice("discretization", discretization, DISCRETIZATIONS)
-        self.x, self.v = np.zeros(n), np.zeros(n)
+        self.state = np.zeros((n, 2))  # each row's [x, v]
         self.m, self.b, self.k, self.dt = (np.full(n, math.nan) for _ in range(4))
-        self.zoh = np.full((n, 6), math.nan)  # each row's Phi00, Phi01, Phi10, Phi11, Gamma0, Gamma1
+        # each row's ZOH coefficients as [Phi00, Phi10 | Phi01, Phi11 | Gamma0, Gamma1]: the columns of Phi and
+        # Gamma, so that [x, v]+ = Phi[:, 0] x + Phi[:, 1] v + Gamma w is three products of row pairs
+        self.zoh = np.full((n, 6), math.nan)
+
+    @property
+    def x(self) -> np.ndarray:
+        return self.state[:, 0]
+
+    @property
+    def v(self) -> np.ndarray:
+        return self.state[:, 1]
 
     def set_params(self, ids: np.ndarray, m_kg, b_n_s_per_m, k_n_per_m, dt_s: float) -> None:
         """Rows ``ids`` take m, b, k (one value, or one per row) and the period dt_s; their state is kept."""
@@ -67,35 +77,36 @@ class ImpedanceFilter:
         if self.discretization == "zoh":
             for i, m_i, b_i, k_i in zip(np.asarray(ids).tolist(), m.tolist(), b.tolist(), k.tolist()):
                 phi, gamma = zoh_matrices(m_i, b_i, k_i, float(dt_s))
-                self.zoh[i] = *phi.ravel(), *gamma
+                self.zoh[i] = *phi[:, 0], *phi[:, 1], *gamma
 
     def reset(self, ids: np.ndarray, x_m, v_m_per_s=0.0) -> None:
-        self.x[ids], self.v[ids] = x_m, v_m_per_s
+        self.state[ids, 0], self.state[ids, 1] = x_m, v_m_per_s
 
     def step(self, ids: np.ndarray, w_n: np.ndarray) -> np.ndarray:
         """Advance rows ``ids`` one period with their inputs w (N) held; returns their new x (m)."""
-        x, v = self.x[ids], self.v[ids]
+        s = self.state[ids]
         if self.discretization == "zoh":
-            c = self.zoh[ids].T
-            x_new = c[0] * x + c[1] * v + c[4] * w_n
-            v_new = c[2] * x + c[3] * v + c[5] * w_n
+            c = self.zoh[ids]
+            s = c[:, 0:2] * s[:, 0:1] + c[:, 2:4] * s[:, 1:2] + c[:, 4:6] * w_n[:, None]
         else:
-            v_new = v + self.dt[ids] * (w_n - self.k[ids] * x - self.b[ids] * v) / self.m[ids]
-            x_new = x + self.dt[ids] * v_new
-        self.x[ids], self.v[ids] = x_new, v_new
-        return x_new
+            x, v = s[:, 0], s[:, 1]
+            s[:, 1] = v + self.dt[ids] * (w_n - self.k[ids] * x - self.b[ids] * v) / self.m[ids]
+            s[:, 0] = x + self.dt[ids] * s[:, 1]
+        self.state[ids] = s
+        return s[:, 0]
 
     def step_damped(self, ids: np.ndarray, w_n: np.ndarray, b_n_s_per_m: np.ndarray) -> np.ndarray:
         """Advance rows ``ids`` (stiffness 0) one period with this period's damping b (one per row, of either
         sign) in place of their own: ZOH by :func:`damped_step`, or one semi-implicit Euler step. Their new x."""
-        x, v, m, dt = self.x[ids], self.v[ids], self.m[ids], self.dt[ids]
+        s, m, dt = self.state[ids], self.m[ids], self.dt[ids]
+        x, v = s[:, 0], s[:, 1]
         if self.discretization == "zoh":
-            x_new, v_new = damped_step(x, v, w_n, m, b_n_s_per_m, dt)
+            s[:, 0], s[:, 1] = damped_step(x, v, w_n, m, b_n_s_per_m, dt)
         else:
-            v_new = v + dt * (w_n - b_n_s_per_m * v) / m
-            x_new = x + dt * v_new
-        self.x[ids], self.v[ids] = x_new, v_new
-        return x_new
+            s[:, 1] = v + dt * (w_n - b_n_s_per_m * v) / m
+            s[:, 0] = x + dt * s[:, 1]
+        self.state[ids] = s
+        return s[:, 0]
 
 
 def damped_step(x_m: np.ndarray, v_m_per_s: np.ndarray, w_n: np.ndarray, m_kg: np.ndarray,
@@ -116,10 +127,10 @@ def damped_step(x_m: np.ndarray, v_m_per_s: np.ndarray, w_n: np.ndarray, m_kg: n
         x_new = x + v * q / a + w * (dt - q / a) / b
         v_new = v * (1.0 - q) + w * q / b
     small, big = np.abs(a_dt) < 1e-9, -a_dt > 700.0
-    if small.any():
+    if np.count_nonzero(small):  # any row (count_nonzero costs less than any() on a few rows)
         x_new = np.where(small, x + v * dt + w * dt * dt / (2.0 * m), x_new)
         v_new = np.where(small, v + w * dt / m, v_new)
-    if big.any():
+    if np.count_nonzero(big):
         inf = np.copysign(math.inf, np.where(v == 0.0, w, v))
         x_new, v_new = np.where(big, inf, x_new), np.where(big, inf, v_new)
     return x_new, v_new

@@ -173,7 +173,7 @@ class SerajiColbaugh(Controller):
         P = P - gain[:, :, None] * p_phi[:, None, :] + self.Q
         scale = np.maximum(P[:, 0, 0] / self.p0_diag[0], P[:, 1, 1] / self.p0_diag[1])
         big = scale > 1.0
-        if big.any():
+        if np.count_nonzero(big):
             P[big] /= scale[big, None, None]
         theta[:, 0] = np.maximum(theta[:, 0], g.k_e_min_n_per_m)
         self.P[ids], self.theta[ids] = P, theta
@@ -196,9 +196,9 @@ class SerajiColbaugh(Controller):
             self.theta[ids[first], 1] = f[first]  # c = k_e (x_0 - x_e) = f(0) is exact at the start
             rls &= ~first
             out &= ~first
-        if rls.any():
+        if np.count_nonzero(rls):
             self._rls_update(ids[rls], x[rls], f[rls])
-        if out.any():
+        if np.count_nonzero(out):
             j = ids[out]
             self.theta[j, 1] = self.theta[j, 0] * (self.x0[j] - x[out])
         x_r = self.x_e_hat[ids] + column(obs, "f_d_n") / self.k_e_hat[ids]

@@ -1,13 +1,13 @@
 import sys, numpy as np
 sys.path.insert(0, __import__('os').path.dirname(__import__('os').path.abspath(__file__)))
 import harness as h
-from baselines.controller import obs_value
+from fti_env.observation import IDX
 class Const:
     def __init__(self, D): self.D = D
     def reset(self, dt, scale): self.scale = scale; self.x0 = None
     def act(self, obs):
-        if self.x0 is None: self.x0 = obs_value(obs, 'x_m')
-        x_dc = obs_value(obs, 'x_d_m') - (self.x0 + self.D)
+        if self.x0 is None: self.x0 = float(obs[IDX['x_m']])
+        x_dc = float(obs[IDX['x_d_m']]) - (self.x0 + self.D)
         return np.array([np.clip(x_dc / self.scale, -1, 1)], dtype=np.float32)
 if __name__ == "__main__":
     plan = {sc.name: (sc, seed) for sc, seed in h.PLAN}
