@@ -132,7 +132,8 @@ def test_duan_period_is_the_held_damping_ode_solved_by_scipy():
         ctrl.started[0], ctrl.phi_m_per_s[0], ctrl.e_f_prev[0] = True, phi, 0.0  # mid-episode: Phi, no update
         ctrl.filter.reset(row, 0.01, v0)
         obs = IdealPlant(1e4, F_D, X_D, x_e_m=X_E).reset()[None, :]  # just contact: f = 0, e_f = 50 N
-        x_dc = ctrl.compute_x_dc(row, obs)[0]
+        ctrl.act_rows(row, obs)
+        x_dc = ctrl.x_dc[0]
         b_n = 400.0 + 400.0 * phi / (v0 + 1e-3)
         w = -F_D
         sol = solve_ivp(lambda t, y: [y[1], (w - b_n * y[1]) / 1.0], (0.0, dt), [0.01, v0], rtol=1e-12, atol=1e-15)
@@ -143,7 +144,8 @@ def test_duan_period_is_the_held_damping_ode_solved_by_scipy():
         jung.reset(dt, 0.2)
         jung.started[0], jung.phi_m_per_s[0], jung.e_f_prev[0] = True, phi, 0.0
         jung.filter.reset(row, 0.01, v0)
-        assert abs(jung.compute_x_dc(row, obs)[0] - x_dc) > 1e-6  # 1 um apart after one period: a different law
+        jung.act_rows(row, obs)
+        assert abs(jung.x_dc[0] - x_dc) > 1e-6  # 1 um apart after one period: a different law
 
 
 def test_duan_diverges_where_jung_converges():
