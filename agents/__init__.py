@@ -10,7 +10,8 @@ Importing it registers the ids built over a law:
 - ``FTI/Residual-v1`` (:mod:`agents.residual_v1`): SC tuned with a policy-set approach boost (push factor,
   stop fraction) during the first contact; the rest of the episode is SC.
 
-GainTuning-v0/v1 and Residual-v0 have native vector envs (:mod:`agents.decision_vector_env`).
+Each has a native vector env (:mod:`agents.decision_vector_env`); Residual-v1's sub-envs take different
+numbers of decisions per episode, each stepping until its own window closes.
 """
 
 from gymnasium.envs.registration import register
@@ -23,4 +24,5 @@ register(id="FTI/GainTuning-v1", entry_point="agents.gain_tuning_v1:GainTuningV1
          vector_entry_point="agents.decision_vector_env:gain_tuning_v1")
 register(id="FTI/Residual-v0", entry_point="agents.residual_v0:ResidualEnv",
          vector_entry_point="agents.decision_vector_env:residual_v0")
-register(id="FTI/Residual-v1", entry_point="agents.residual_v1:ResidualV1Env")
+register(id="FTI/Residual-v1", entry_point="agents.residual_v1:ResidualV1Env",
+         vector_entry_point="agents.decision_vector_env:residual_v1")

@@ -294,7 +294,7 @@ class PerEnvSchedules:
 
     def __init__(self, num_envs: int, make_schedule: Callable[[], object]):
         self.schedules = [make_schedule() for _ in range(num_envs)]
-        s0 = self.schedules[0]
+        s0 = self.scalar = self.schedules[0]  # its shapes and observation bounds are every sub-env's
         self.n, self.observation_shape, self.action_shape = s0.n, s0.observation_shape, s0.action_shape
 
     def reset(self, ids, obs, dt_s, x_dc_scale_m):

@@ -15,6 +15,14 @@ On termination ``reward_terminal = -WORST_DECISION_REWARD x (decisions left)``: 
 the worst the rest of the episode could have earned, so ending early never pays (v0's
 fixed -50 is less than 13 decisions' worth).
 
+Observation: the schedule's features, in the Box of its ``observation_bounds()`` (each env's table
+says what bounds each feature; the schedule clips where nothing else does).
+
+Rendering is the plant's (:mod:`fti_env.force_tracking_v0`: ``human``, ``rgb_array``, ``depth_array``;
+``human`` shows every control step). ``metadata["render_fps"]`` is the decision rate, the env's step
+rate (one ``render()`` frame per ``step``), set from the scenario at construction and at every reset;
+``FTI/Residual-v1``, whose decisions are control steps while its boost is on, has the control rate.
+
 Episode end as the wrapped env. ``randomize`` (:mod:`agents.domain_randomization`)
 draws the plant and sensor afresh at every reset. The decision rate is
 ``control_hz / control_steps_per_decision`` of the scenario played.
@@ -39,6 +47,7 @@ from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from agents.domain_randomization import DomainRandomization, PlantRandomizer
+from fti_env.force_tracking_v0 import ForceTrackingEnv
 from fti_env.safety import SAFETY_FACTOR
 from fti_env.scenario import Scenario
 from fti_env.scenario_family import ScenarioFamily
@@ -49,7 +58,7 @@ WORST_DECISION_REWARD = 4.0  # tracking (2) + safety (1) + contact (1)
 
 
 class DecisionEnv(gym.Env, EzPickle):
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+    metadata = {"render_modes": ForceTrackingEnv.metadata["render_modes"], "render_fps": 50}
 
     def __init__(self, schedule, scenario: Any = "random/train", randomize: dict | None = None,
                  render_mode: str | None = None, ezpickle_args: tuple = ()):
@@ -57,11 +66,14 @@ class DecisionEnv(gym.Env, EzPickle):
         self.schedule = schedule
         self.n_inner = schedule.n  # validated by the schedule
         self.randomize = DomainRandomization.from_config(randomize)
-        self.inner = gym.make("FTI/ForceTracking-v0", scenario=scenario, render_mode=render_mode).unwrapped
+        # the plant is FTI/ForceTracking-v0's env, built from its class (what gym.make(...).unwrapped is)
+        self.inner = ForceTrackingEnv(scenario=scenario, render_mode=render_mode)
         self._plant = PlantRandomizer(self.inner) if self.randomize else None
         self.render_mode = render_mode
         self.action_space = spaces.Box(-1.0, 1.0, shape=schedule.action_shape, dtype=np.float32)
-        self.observation_space = spaces.Box(-np.inf, np.inf, shape=schedule.observation_shape, dtype=np.float32)
+        low, high = schedule.observation_bounds()
+        self.observation_space = spaces.Box(low, high, shape=schedule.observation_shape, dtype=np.float32)
+        self._set_render_fps()
         self._episode_end: str | None = "not started"  # why step() must wait for reset(), or None
 
     @property
@@ -71,6 +83,10 @@ class DecisionEnv(gym.Env, EzPickle):
     @property
     def decision_hz(self) -> float:
         return self.scenario.control_hz / self.n_inner
+
+    def _set_render_fps(self) -> None:
+        """``metadata["render_fps"]``: the decision rate of the scenario in play (one frame per step)."""
+        self.metadata = {**type(self).metadata, "render_fps": self.decision_hz}
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -90,7 +106,7 @@ class DecisionEnv(gym.Env, EzPickle):
         self._obs = obs
         self._had_contact = False
         self._left = math.ceil(self.scenario.n_control_steps / self.n_inner)
-        self.metadata = {**self.metadata, "render_fps": self.decision_hz}
+        self._set_render_fps()
         self._episode_end = None
         return self.schedule.reset(obs, self.inner.dt, self.inner.x_dc_scale_m), info
 

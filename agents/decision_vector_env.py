@@ -1,5 +1,6 @@
 """The agents' decision envs (:class:`agents.decision_env.DecisionEnv`: ``FTI/GainTuning-v0``,
-``FTI/GainTuning-v1``, ``FTI/Residual-v0``) as native Gymnasium vector envs over the batched plant.
+``FTI/GainTuning-v1``, ``FTI/Residual-v0``, ``FTI/Residual-v1``) as native Gymnasium vector envs over the
+batched plant.
 
 Sub-env i is the single decision env with seed s + i, bit for bit
 (``tests/test_decision_vector_env.py``): the schedule (the law and features the
@@ -10,6 +11,13 @@ a residual's base law has no batched form), while the N arms step together in on
 inside a decision window stops stepping for the rest of that window, as the
 single env breaks out of it. Next-step autoreset, Gymnasium's seeding (s + i),
 info as a dict of arrays with ``_key`` masks.
+
+``FTI/Residual-v1`` (:class:`ResidualV1VectorEnv`) has no fixed window: a sub-env's step lasts one
+control step while its boost is on and the rest of its episode (or its reward horizon) once the boost
+has ended, so sub-envs take different numbers of decisions per episode. Each sub-env steps until its
+own window closes, the others of the batch wait (not stepped) until the last one's has, and each
+ends, is autoreset and starts its next episode on its own; the step's wall time is the longest window
+in the batch.
 
 Not batched: ``randomize`` (domain randomisation changes each plant's model and
 gains per episode) and ``reset(options={"scenario": ...})``; both are refused.
@@ -37,7 +45,7 @@ from gymnasium.vector.utils import batch_space
 
 from agents.decision_env import WORST_DECISION_REWARD
 from fti_env.safety import SAFETY_FACTOR
-from fti_env.validation import ConfigError, as_int
+from fti_env.validation import ConfigError, as_int, positive
 from fti_env.vector_env import ForceTrackingVectorEnv, check_action_array, sub_env_seeds
 
 
@@ -62,7 +70,8 @@ class DecisionVectorEnv(VectorEnv, EzPickle):
         s = self.schedule
         self.n_inner = s.n
         self.single_action_space = spaces.Box(-1.0, 1.0, shape=s.action_shape, dtype=np.float32)
-        self.single_observation_space = spaces.Box(-np.inf, np.inf, shape=s.observation_shape, dtype=np.float32)
+        low, high = s.scalar.observation_bounds()  # the single decision env's Box
+        self.single_observation_space = spaces.Box(low, high, shape=s.observation_shape, dtype=np.float32)
         self.action_space = batch_space(self.single_action_space, n)
         self.observation_space = batch_space(self.single_observation_space, n)
         self._rngs: list = [None] * n
@@ -174,8 +183,16 @@ class DecisionVectorEnv(VectorEnv, EzPickle):
                  "reward_terminal": np.where(terminated, self._terminal_reward(np.maximum(self._left, 0)), 0.0)}
         rewards = np.where(was_stepped, 0.0 + terms["reward_tracking"] + terms["reward_safety"]
                            + terms["reward_contact"] + terms["reward_terminal"], 0.0)
+        self._merge_step_info(final, terms, stepped, was_stepped)
+        self._autoreset = terminated | truncated
+        return self._features.copy(), rewards, terminated, truncated, final
+
+    def _merge_step_info(self, final: dict, terms: dict, stepped: np.ndarray, was_stepped: np.ndarray) -> None:
+        """The stepped sub-envs' features, then the schedule's trace and the reward terms into ``final``
+        (the plant's last info and, for the sub-envs reset in this step, their reset info)."""
+        n = self.num_envs
         if len(stepped):
-            self._features[stepped] = sched.features(stepped)
+            self._features[stepped] = self.schedule.features(stepped)
             extra = self._step_info(stepped)
             for key, value in extra.items():
                 if key not in final:
@@ -191,8 +208,6 @@ class DecisionVectorEnv(VectorEnv, EzPickle):
             else:
                 final[key] = value
                 final["_" + key] = was_stepped.copy()
-        self._autoreset = terminated | truncated
-        return self._features.copy(), rewards, terminated, truncated, final
 
     @staticmethod
     def _keep_last_info(final: dict, info: dict, stop: np.ndarray) -> None:
@@ -287,3 +302,114 @@ def residual_v0(num_envs: int, scenario: Any = "random/train", base: str | None 
     return DecisionVectorEnv(num_envs, functools.partial(_residual_v0_schedules, b, max_correction_m,
                                                          control_steps_per_decision),
                              scenario, randomize, render_mode, nthread)
+
+
+class ResidualV1VectorEnv(DecisionVectorEnv):
+    """``FTI/Residual-v1`` (:class:`agents.residual_v1.ResidualV1Env`) on the batched plant: one scalar
+    :class:`agents.residual_v1.BoostSchedule` per sub-env, each sub-env's step running until its own
+    window closes (the boost's next decision, the episode's end or the reward's horizon), its reward
+    terms the single env's arithmetic sub-env by sub-env. An episode ends with ``terminated`` (never
+    ``truncated``), as the single env's."""
+
+    def __init__(self, num_envs: int, scenario: Any = "random/train", base: str | None = None, boost: bool = True,
+                 max_boost_s: float = 0.1, horizon_s: float | None = None, randomize: dict | None = None,
+                 render_mode: str | None = None, nthread: int = 1):
+        from agents.residual_v1 import DEFAULT_BASE
+
+        self.horizon_s = None if horizon_s is None else positive("horizon_s", horizon_s)
+        b = DEFAULT_BASE if base is None else base
+        super().__init__(num_envs, functools.partial(_residual_v1_schedules, b, boost, max_boost_s), scenario,
+                         randomize, render_mode, nthread)
+        EzPickle.__init__(self, num_envs, scenario, base, boost, max_boost_s, horizon_s, randomize, render_mode,
+                          nthread)
+        n = self.num_envs
+        self._inv_ms = np.zeros(n)  # 1 / RMS(f_d)^2 of each sub-env's episode
+        self._n_h = np.zeros(n, np.int64)  # the control steps to the reward's horizon
+        self._k = np.zeros(n, np.int64)  # control steps played
+        self._return = np.zeros(n)
+        self._first = np.zeros(n)  # the t = 0 sample's reward term, paid with the first decision
+
+    def __getstate__(self) -> dict:
+        return EzPickle.__getstate__(self)  # the constructor's arguments, all picklable
+
+    def _reset(self, mask: np.ndarray, seeds: list) -> dict:
+        """ResidualV1Env.reset's per-episode numbers for the sub-envs in ``mask``, beside the base reset."""
+        info = super()._reset(mask, seeds)
+        for i in np.flatnonzero(mask).tolist():
+            sc = self.plant.scenarios[i]
+            self._inv_ms[i] = inv_ms = 1.0 / sc.f_d_rms_n() ** 2
+            n = sc.n_control_steps
+            self._n_h[i] = n if self.horizon_s is None else min(n, math.ceil(self.horizon_s * sc.control_hz - 1e-9))
+            self._k[i] = 0
+            self._return[i] = 0.0
+            self._first[i] = -(float(info["f_d_n"][i]) - float(info["f_true_n"][i])) ** 2 * inv_ms
+        return info
+
+    def step(self, actions):
+        from agents.residual_v1 import FLOOR_NRMSE
+
+        if not self._started:
+            raise RuntimeError("step() called before reset(); call reset() first")
+        n = self.num_envs
+        a = check_action_array("actions", actions, (n, *self.single_action_space.shape))
+        sched = self.schedule
+        resetting = self._autoreset.copy()
+        failed = np.zeros(n, bool)  # terminated by the plant (safety limit, divergence, ...)
+        ended = np.zeros(n, bool)  # the RL episode's end: the plant's end or the reward's horizon
+        final: dict[str, np.ndarray] = {}
+        if resetting.any():
+            final.update(self._reset(resetting, [None] * n))
+        live = ~resetting
+        stepped = np.flatnonzero(live)
+        if len(stepped):
+            sched.decide(stepped, a[stepped])
+        track = np.where(live, self._first, 0.0)
+        self._first[stepped] = 0.0
+        plant_actions = np.zeros((n, 1), np.float32)
+        obs = self._obs
+        ids = stepped
+        while len(ids):
+            plant_actions[ids, 0] = sched.act(ids, obs[ids])
+            obs_p, _, term, trunc, info = self.plant.step_some(plant_actions, live)
+            sched.observe(ids, obs_p[ids])
+            self._k[ids] += 1
+            f_d, f = info["f_d_n"], info["f_true_n"]
+            for i in ids.tolist():  # ResidualV1Env.step's arithmetic, sub-env by sub-env
+                track[i] -= (float(f_d[i]) - float(f[i])) ** 2 * self._inv_ms[i]
+            failed |= live & term
+            done = live & (term | trunc | (self._k >= self._n_h))
+            ended |= done
+            stop = done | (live & sched.deciding)  # the window closes: the episode ends, or the next decision
+            if stop.any():
+                self._keep_last_info(final, info, stop)
+            obs = obs_p if live.all() else np.where(live[:, None], obs_p, obs)
+            live &= ~stop
+            ids = np.flatnonzero(live)
+        self._obs = obs
+        terminal = np.zeros(n)
+        for i in stepped.tolist():
+            self._return[i] += track[i]
+            if failed[i]:  # down to the score floor's return, never above 0
+                terminal[i] = min(0.0, -(int(self._n_h[i]) + 1) * FLOOR_NRMSE**2 - self._return[i])
+            self._return[i] += terminal[i]
+        was_stepped = ~resetting
+        terms = {"reward_tracking": np.where(was_stepped, track, 0.0), "reward_terminal": terminal}
+        rewards = np.where(was_stepped, track + terminal, 0.0)
+        self._merge_step_info(final, terms, stepped, was_stepped)
+        self._autoreset = ended
+        return self._features.copy(), rewards, ended, np.zeros(n, bool), final
+
+
+def _residual_v1_schedules(base: str, boost: bool, max_boost_s: float, n: int):
+    from agents.batched_schedules import PerEnvSchedules
+    from agents.residual_v1 import BoostSchedule
+
+    return PerEnvSchedules(n, functools.partial(BoostSchedule, base, boost, max_boost_s))
+
+
+def residual_v1(num_envs: int, scenario: Any = "random/train", base: str | None = None, boost: bool = True,
+                max_boost_s: float = 0.1, horizon_s: float | None = None, randomize: dict | None = None,
+                render_mode: str | None = None, nthread: int = 1) -> ResidualV1VectorEnv:
+    """``FTI/Residual-v1``'s vector_entry_point (``nthread``: the plant's physics threads)."""
+    return ResidualV1VectorEnv(num_envs, scenario, base, boost, max_boost_s, horizon_s, randomize, render_mode,
+                               nthread)

@@ -14,23 +14,28 @@ m = 1 kg are fixed. The ``paper`` preset lies at the corner (+1, +1, -1).
 | 1 | k_v (s) | 1e-8 | 1.16e-3 | 26 (paper) |
 | 2 | b (N s/m) | 1e2 (paper) | 9.42e5 | 1e9 |
 
-Features (``Box(-inf, inf, (17,))``), from the measured observations only,
+Features (``Box(low, high, (17,))``), from the measured observations only,
 scaled to order one:
 
-| idx | feature | unit |
-|-----|---------|------|
-| 0 | f / f_d | - |
-| 1 | e_f / f_d | - |
-| 2 | (de_f/dt) / (100 f_d) | 1/(100 s) |
-| 3 | (x - x_d) * 100 | cm |
-| 4 | xdot * 10 | dm/s |
-| 5 | x_dc * 100 | cm |
-| 6 | phase t / duration | - |
-| 7 | mean of e_f / f_d over the last decision window | - |
-| 8 | std of f / f_d over the last window (oscillation) | - |
-| 9 | max abs(f_k - f_{k-1}) / f_d over the last window | - |
-| 10-13 | window means of e_f / f_d of the 4 windows before | - |
-| 14-16 | the previous action | - |
+| idx | feature | unit | bounds |
+|-----|---------|------|--------|
+| 0 | f / f_d | - | +-1e6 |
+| 1 | e_f / f_d | - | +-1e6 |
+| 2 | (de_f/dt) / (100 f_d) | 1/(100 s) | +-1e6 |
+| 3 | (x - x_d) * 100 | cm | +-1e6 |
+| 4 | xdot * 10 | dm/s | +-1e6 |
+| 5 | x_dc * 100 | cm | +-1e6 |
+| 6 | phase t / duration | - | [0, 1] |
+| 7 | mean of e_f / f_d over the last decision window | - | +-1e6 |
+| 8 | std of f / f_d over the last window (oscillation) | - | [0, 1e6] |
+| 9 | max abs(f_k - f_{k-1}) / f_d over the last window | - | [0, 1e6] |
+| 10-13 | window means of e_f / f_d of the 4 windows before | - | +-1e6 |
+| 14-16 | the previous action | - | [-1, 1] |
+
+Bounds (:func:`window_feature_bounds`): f_d has no positive lower bound, so the ratios to it have no
+bound from the physics; every feature is clipped to +-:data:`FEATURE_BOUND` (a non-finite one set to
+0 or the bound). The phase is the env's, in [0, 1]; the previous action is clipped to [-1, 1]; a
+standard deviation and a largest absolute step are not negative.
 """
 
 from __future__ import annotations
@@ -51,6 +56,17 @@ GAIN_ORDER = ("k_f", "k_v_s", "b_n_s_per_m")
 N_ACTIONS = len(GAIN_ORDER)
 HISTORY = 4
 N_FEATURES = 14 + N_ACTIONS
+FEATURE_BOUND = 1.0e6  # GainScheduleFeatures.features clips every feature to +-FEATURE_BOUND
+
+
+def window_feature_bounds(n_actions: int) -> tuple[np.ndarray, np.ndarray]:
+    """(low, high) of the 14 window features and the previous action (the table in the module docstring)."""
+    high = np.full(14 + n_actions, FEATURE_BOUND, np.float32)
+    low = -high
+    low[6], high[6] = 0.0, 1.0  # the phase
+    low[8] = low[9] = 0.0  # a standard deviation, a largest absolute step
+    low[14:], high[14:] = -1.0, 1.0  # the previous action
+    return low, high
 
 
 def action_to_gains(action) -> LeeBussGains:
@@ -120,8 +136,8 @@ class GainScheduleFeatures:
         if e.size:
             self._history.append(float(e.mean()))
         self._f, self._e = [], []
-        np.nan_to_num(o, copy=False, nan=0.0, posinf=1e6, neginf=-1e6)
-        return np.clip(o, -1e6, 1e6)
+        np.nan_to_num(o, copy=False, nan=0.0, posinf=FEATURE_BOUND, neginf=-FEATURE_BOUND)
+        return np.clip(o, -FEATURE_BOUND, FEATURE_BOUND)
 
 
 class GainScheduler:
@@ -147,6 +163,10 @@ class GainScheduler:
         self.window = GainScheduleFeatures(self.action_shape[0])
         self.dt_s = math.nan  # the control period, set by reset
         self._action = None
+
+    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) of the features (:func:`window_feature_bounds`)."""
+        return window_feature_bounds(self.action_shape[0])
 
     def gains_for(self, action) -> LeeBussGains:
         """The gains an action means (v0: :func:`action_to_gains`)."""

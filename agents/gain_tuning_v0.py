@@ -22,8 +22,8 @@ raises ``RuntimeError`` (:mod:`agents.decision_env`, which also says how the env
 
 ## Observation Space
 
-``Box(-inf, inf, (17,), float32)``: what the law sees, a short history of e_f
-and the current gains; table in :mod:`agents.gain_schedule`. Never NaN.
+``Box(low, high, (17,), float32)``: what the law sees, a short history of e_f
+and the current gains; table and bounds in :mod:`agents.gain_schedule`. Never NaN.
 
 ## Rewards
 
@@ -46,6 +46,9 @@ swaps the scenario for one episode.
 
 ## Version History
 
+- v0, metadata, not a new version (no number the env produces changed): finite observation bounds (the
+  features' own clip), ``render_fps`` the decision rate from construction on, ``human`` and ``depth_array``
+  rendering.
 - v0: first release.
 """
 

@@ -28,9 +28,17 @@ then k_f = ((1 + k0 k_f) - 1) / k0 and ``b = (1 + k0 k_f) 1e4 T / (2 rho_0)``. W
 
 ## Observation Space
 
-``Box(-inf, inf, (20,))``: v0's 14 window features (:mod:`agents.gain_schedule`), the
-previous action (3), then log10(k_e_hat / 1e4), the estimate's confidence
-log10(1 + var(x)/VAR_PRIOR_M2) and log10 rho of the gains in force on the estimated wall.
+``Box(low, high, (20,))``: v0's 14 window features (:mod:`agents.gain_schedule`, with their bounds), the
+previous action (3, in [-1, 1]), then
+
+| idx | feature | bounds |
+|-----|---------|--------|
+| 17 | log10(k_e_hat / 1e4) | [-2, 2]: the estimate is clipped to [1e2, 1e6] N/m |
+| 18 | the estimate's confidence log10(1 + var(x) / VAR_PRIOR_M2) | [0, 7.87]: var(x) <= 0.86^2 m^2, x within the arm's reach of the shoulder |
+| 19 | log10 rho of the gains in force on the estimated wall | [-5, 2]: rho = rho_0 k_e_hat / 1e4, rho_0 in [1e-3, 1] |
+
+(rho is rho_0 k_e_hat / 1e4 for every gain set the action map makes, the first one included, to
+rounding; the env clips to the bounds as a guard.)
 
 ## Online k_e estimate
 
@@ -43,6 +51,8 @@ Rewards, episode end, ``randomize``, the action and state checks and pickling: :
 
 ## Version History
 
+- v1, metadata, not a new version (no number the env produces changed): finite observation bounds,
+  ``render_fps`` the decision rate from construction on, ``human`` and ``depth_array`` rendering.
 - v1: k_e estimate and loop-speed features; the action sets the loop speed against its limit.
 """
 
@@ -55,7 +65,7 @@ import numpy as np
 from agents.decision_env import DecisionEnv
 from agents.gain_schedule import GainScheduler
 from baselines.lee_buss import PAPER_GAINS, LeeBussGains
-from fti_env.observation import IDX
+from fti_env.observation import IDX, REACH_M
 
 K0_N_PER_M = PAPER_GAINS.k0_n_per_m  # 1e3 N/m, as v0
 K_E_PRIOR_N_PER_M = 1.0e4
@@ -67,6 +77,14 @@ AXES = {"loop_gain": (1.0, math.log10(5069.0), 6.0), "rho": (-3.0, math.log10(0.
         "k_v_s": (-8.0, math.log10(1.16e-3), -2.0)}
 N_ACTIONS = len(AXES)
 N_FEATURES = 14 + N_ACTIONS + 3
+# the bounds of the last three features (the Observation Space table): a weighted variance of positions
+# within REACH_M of the shoulder's x is at most REACH_M^2; rho = rho_0 k_e / 1e4 with both clipped
+ESTIMATE_FEATURE_BOUNDS = (
+    (math.log10(K_E_RANGE_N_PER_M[0] / K_E_PRIOR_N_PER_M), math.log10(K_E_RANGE_N_PER_M[1] / K_E_PRIOR_N_PER_M)),
+    (0.0, math.log10(1.0 + REACH_M**2 / VAR_PRIOR_M2)),
+    (AXES["rho"][0] + math.log10(K_E_RANGE_N_PER_M[0] / K_E_PRIOR_N_PER_M),
+     AXES["rho"][2] + math.log10(K_E_RANGE_N_PER_M[1] / K_E_PRIOR_N_PER_M)),
+)
 
 
 def _axis(u: float, ends: tuple[float, float, float]) -> float:
@@ -136,6 +154,12 @@ class GainSchedulerV1(GainScheduler):
         k_f, k_v_s, b = gain_values(np.asarray(action, dtype=np.float64).reshape(1, -1), self.dt_s)
         return LeeBussGains(m_kg=PAPER_GAINS.m_kg, k0_n_per_m=K0_N_PER_M, k_f=k_f[0], k_v_s=k_v_s[0],
                             b_n_s_per_m=b[0])
+
+    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) of the features: v0's window features, the previous action, the estimate's three."""
+        low, high = super().observation_bounds()
+        extra = np.array(ESTIMATE_FEATURE_BOUNDS, np.float32)
+        return np.concatenate([low, extra[:, 0]]), np.concatenate([high, extra[:, 1]])
 
     def rho(self) -> float:
         """The loop speed of the gains in force over the rule's limit, on the estimated wall."""

@@ -12,8 +12,8 @@ steps. a = 0 is the base law exactly, so training starts from the classical law.
 
 ## Observation Space
 
-``Box(-inf, inf, (15,))``: v0's 14 window features (:mod:`agents.gain_schedule`) and the
-previous action.
+``Box(low, high, (15,))``: v0's 14 window features (:mod:`agents.gain_schedule`, with their bounds)
+and the previous action, in [-1, 1].
 
 Rewards, episode end, ``randomize``, the action and state checks and pickling: :mod:`agents.decision_env`.
 ``gymnasium.make("FTI/Residual-v0", scenario="random/train", base="seraji_colbaugh:tuned",
@@ -21,6 +21,9 @@ max_correction_m=0.0005, control_steps_per_decision=5, randomize=None)``
 
 ## Version History
 
+- v0, metadata, not a new version (no number the env produces changed): finite observation bounds (the
+  features' own clip), ``render_fps`` the decision rate from construction on, ``human`` and ``depth_array``
+  rendering.
 - v0: first release.
 """
 
@@ -29,7 +32,7 @@ from __future__ import annotations
 import numpy as np
 
 from agents.decision_env import DecisionEnv
-from agents.gain_schedule import GainScheduleFeatures
+from agents.gain_schedule import GainScheduleFeatures, window_feature_bounds
 from fti_env.validation import as_int, positive
 
 N_ACTIONS = 1
@@ -63,6 +66,10 @@ class ResidualSchedule:
         self.window.reset(obs)
         self.window.add(obs)
         return self.features()
+
+    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) of the features (:func:`agents.gain_schedule.window_feature_bounds`)."""
+        return window_feature_bounds(N_ACTIONS)
 
     def decide(self, action) -> None:
         self._action = action

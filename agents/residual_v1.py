@@ -30,18 +30,23 @@ dev-chosen (3, 0.5) on test in analysis13); (B, phi) = (3, 0.5) is a = (0, -1/3)
 
 ## Observation Space
 
-``Box(-inf, inf, (9,))``, each O(1) by a fixed, documented scale (no running statistics needed):
+``Box(low, high, (9,))``, each O(1) by a fixed, documented scale (no running statistics needed):
 
-| idx | feature | scale |
-|-----|---------|-------|
-| 0 | f_d | / 100 N |
-| 1 | log10(k_e_hat / 1e4 N/m) (the law's estimate; its prior before contact) | - |
-| 2 | f_d / k_e_hat, the estimated travel to f_d | / 0.05 m |
-| 3 | f / f_d (measured force) | - |
-| 4 | x - x0, the depth travelled | / 0.05 m |
-| 5 | xdot, the tool's speed into the wall | / 1 m/s |
-| 6 | t / ``max_boost_s``, the phase of the boost window | - |
-| 7, 8 | the previous action (0 at reset) | - |
+| idx | feature | scale | bounds |
+|-----|---------|-------|--------|
+| 0 | f_d | / 100 N | [0, 100]: f_d's observation bound, 1e4 N |
+| 1 | log10(k_e_hat / 1e4 N/m) (the law's estimate; its prior before contact) | - | +-1e6, clipped |
+| 2 | f_d / k_e_hat, the estimated travel to f_d | / 0.05 m | [0, 1e6], clipped |
+| 3 | f / f_d (measured force) | - | +-1e6, clipped |
+| 4 | x - x0, the depth travelled | / 0.05 m | +-34.4: two positions within the arm's 0.86 m reach |
+| 5 | xdot, the tool's speed into the wall | / 1 m/s | +-80: the observation's bound |
+| 6 | t / ``max_boost_s``, the phase of the boost window | - | [0, 1e6], clipped |
+| 7, 8 | the previous action (0 at reset) | - | [-1, 1] |
+
+The estimate has no upper bound, f_d no positive lower bound and ``max_boost_s`` none either, so
+features 1, 2, 3 and 6 are clipped to the gain schedule's feature bound, 1e6
+(:data:`agents.gain_schedule.FEATURE_BOUND`); the others are bounded by the observation's bounds
+(:mod:`fti_env.observation`) and the action's clip.
 
 ## Decisions and episode end
 
@@ -71,6 +76,11 @@ max_boost_s=0.1, horizon_s=None, randomize=None)``
 
 ## Version History
 
+- v1, metadata and a vector env, not a new version (no number the env produces changed for valid input):
+  finite observation bounds (features 1, 2, 3 and 6 clipped at 1e6, beyond any value the suites produce),
+  ``render_fps`` the control rate from construction on, ``human`` and ``depth_array`` rendering, and a
+  ``vector_entry_point`` (:class:`agents.decision_vector_env.ResidualV1VectorEnv`, each sub-env the single
+  env with seed s + i).
 - v1: first release (the approach boost; v0 is a bounded per-step correction of x_dc).
 """
 
@@ -81,6 +91,8 @@ import math
 import numpy as np
 
 from agents.decision_env import DecisionEnv
+from agents.gain_schedule import FEATURE_BOUND
+from fti_env import observation as obs_layout
 from fti_env.observation import IDX
 from fti_env.validation import ConfigError, positive
 
@@ -94,6 +106,13 @@ K_REF_N_PER_M = 1.0e4
 DEPTH_SCALE_M = 0.05
 SPEED_SCALE_M_PER_S = 1.0
 FLOOR_NRMSE = 2.0  # the score's floor, -100 = 100 (1 - 2)
+_DEPTH_BOUND = 2.0 * obs_layout.REACH_M / DEPTH_SCALE_M  # x and x0 both within the reach of the shoulder
+# (low, high) of each feature (the Observation Space table)
+FEATURE_BOUNDS = np.array([
+    (0.0, obs_layout.FORCE_BOUND_N / F_SCALE_N), (-FEATURE_BOUND, FEATURE_BOUND), (0.0, FEATURE_BOUND),
+    (-FEATURE_BOUND, FEATURE_BOUND), (-_DEPTH_BOUND, _DEPTH_BOUND),
+    (-obs_layout.SPEED_BOUND_M_PER_S / SPEED_SCALE_M_PER_S, obs_layout.SPEED_BOUND_M_PER_S / SPEED_SCALE_M_PER_S),
+    (0.0, FEATURE_BOUND), (-1.0, 1.0), (-1.0, 1.0)], np.float32)
 
 
 def boost_parameters(action) -> tuple[float, float]:
@@ -138,6 +157,10 @@ class BoostSchedule:
         self._obs = obs
         return self.features()
 
+    def observation_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) of the features (:data:`FEATURE_BOUNDS`)."""
+        return FEATURE_BOUNDS[:, 0].copy(), FEATURE_BOUNDS[:, 1].copy()
+
     def decide(self, action) -> None:
         if self.deciding:
             self._action = np.clip(np.asarray(action, dtype=np.float64).reshape(-1), -1.0, 1.0)
@@ -166,11 +189,12 @@ class BoostSchedule:
         f_d = float(obs[IDX["f_d_n"]])
         x0 = float(obs[IDX["x_m"]]) if math.isnan(law.x0[0]) else float(law.x0[0])
         k_e = float(law.k_e_hat[0])
-        return np.array([f_d / F_SCALE_N, math.log10(k_e / K_REF_N_PER_M), f_d / k_e / DEPTH_SCALE_M,
-                         float(obs[IDX["f_n"]]) / f_d if f_d > 0 else 0.0,
-                         (float(obs[IDX["x_m"]]) - x0) / DEPTH_SCALE_M,
-                         float(obs[IDX["xdot_m_per_s"]]) / SPEED_SCALE_M_PER_S,
-                         self.k * self.dt_s / self.max_boost_s, *self._action], dtype=np.float32)
+        out = np.array([f_d / F_SCALE_N, math.log10(k_e / K_REF_N_PER_M), f_d / k_e / DEPTH_SCALE_M,
+                        float(obs[IDX["f_n"]]) / f_d if f_d > 0 else 0.0,
+                        (float(obs[IDX["x_m"]]) - x0) / DEPTH_SCALE_M,
+                        float(obs[IDX["xdot_m_per_s"]]) / SPEED_SCALE_M_PER_S,
+                        self.k * self.dt_s / self.max_boost_s, *self._action], dtype=np.float32)
+        return np.clip(out, FEATURE_BOUNDS[:, 0], FEATURE_BOUNDS[:, 1], out=out)
 
     def trace(self) -> dict[str, float]:
         return {**self.base.trace(), "x_dc_m": self.x_dc, "x_dc_base_m": float(self.base.x_dc[0]),

@@ -13,9 +13,9 @@ never reads: ``eval_freq`` (env steps between evaluations), ``n_eval_episodes``,
 A run writes ``runs/<algo>/<id>/`` (id ``seed<seed>`` unless ``--run-dir``):
 ``config.yml`` (the run record: algo, seed, env id, the env's settings and fti's),
 ``versions.json``, ``monitor/`` (``Monitor`` CSVs; an env id with a native vector env, its
-``vector_entry_point`` (every id has one), trains on it through :mod:`agents.sb3_vec_env`, else,
-and always with ``randomize``, on SB3's ``DummyVecEnv``; ``summary.json``'s ``vec_env`` says
-which), ``tb/`` (TensorBoard: SB3's scalars plus, at every evaluation, ``fti/force_rmse_n``,
+``vector_entry_point`` (every id has one), trains on it through :mod:`agents.sb3_vec_env`; with
+``randomize``, and for the ids of :data:`DUMMY_VEC_ENV_IDS`, on SB3's ``DummyVecEnv``;
+``summary.json``'s ``vec_env`` says which), ``tb/`` (TensorBoard: SB3's scalars plus, at every evaluation, ``fti/force_rmse_n``,
 ``fti/score``, ``fti/failure_rate`` and ``fti/termination/<reason>`` on the eval scenarios), ``curves.jsonl`` (the same numbers,
 one line per evaluation, for :mod:`agents.learning_curves`), ``checkpoints/``
 (with VecNormalize statistics), ``best/`` (the best model by mean score, with its
@@ -43,6 +43,10 @@ from stable_baselines3.common.callbacks import BaseCallback
 from fti_env.config_files import dump_yaml
 from fti_env.validation import ConfigError, as_int, check_keys
 
+# ids that train faster on DummyVecEnv than on their native vector env: Residual-v1's decision windows
+# differ in length (one control step while the boost is on, the rest of the episode after it), and a
+# native step waits for the longest window in the batch, few sub-envs live for most of its control steps
+DUMMY_VEC_ENV_IDS = ("FTI/Residual-v1",)
 ENV_IDS = ("FTI/GainTuning-v0", "FTI/GainTuning-v1", "FTI/Residual-v0", "FTI/Residual-v1", "FTI/ForceTracking-v1")
 ZOO_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_kwargs", "policy_kwargs")
 FTI_KEY = "fti"
@@ -181,7 +185,8 @@ def train(algo: str, config_path: Path, evaluator: Evaluator | None = None, seed
     (run / "versions.json").write_text(json.dumps(provenance or {}, indent=1))
 
     # a native (batched) vector env through helper E's adapter; domain randomisation is not batched
-    if gym.spec(env_id).vector_entry_point is not None and not env_kwargs.get("randomize"):
+    if (gym.spec(env_id).vector_entry_point is not None and not env_kwargs.get("randomize")
+            and env_id not in DUMMY_VEC_ENV_IDS):
         from stable_baselines3.common.vec_env import VecMonitor
 
         from agents.sb3_vec_env import make_sb3_vec_env

@@ -26,9 +26,14 @@ ended (terminated or truncated) raises ``RuntimeError``.
 
 ## Observation Space
 
-``Box(-inf, inf, (11,), float32)``; the table is in :mod:`fti_env.observation`
-(f, f_d, e_f, de_f/dt, tool position and velocity along the normal and along
-the wall, x_d, x_dc, phase). Never NaN: a step whose state is not finite ends
+``Box(low, high, (11,), float32)``; the table, each field's bounds and what
+bounds it are in :mod:`fti_env.observation` (f, f_d, e_f, de_f/dt, tool
+position and velocity along the normal and along the wall, x_d, x_dc, phase).
+The bounds are the same for every scenario: the tool tip within the arm's
+reach, its speed under the joint speed limit, x_d, x_dc and the phase by
+validation and clipping; f and e_f at 1e4 N and de_f/dt at 3e9 N/s are
+clipped (the episode ends at the first force above ``safety_force_n``).
+Never NaN: a step whose state is not finite ends
 the episode with ``termination_reason = "diverged"`` and the last finite
 observation.
 
@@ -60,6 +65,18 @@ only from scenario families and the sensor model, both drawn from ``np_random``.
   ``contact_loss_limit_s`` after first contact), ``joint_limit`` (a joint within
   1e-3 rad of its range).
 
+## Rendering
+
+``render_mode``: ``"rgb_array"`` (an RGB frame from the ``side`` camera,
+``width`` x ``height``), ``"depth_array"`` (the depth from that camera in
+metres, float32, through ``mujoco.Renderer``), or ``"human"`` (MuJoCo's
+viewer, ``mujoco.viewer.launch_passive``, synced at every ``reset`` and
+``step`` and paced to real time; ``render()`` then returns None). ``human``
+needs a display: without one (neither ``DISPLAY`` nor ``WAYLAND_DISPLAY``
+set, on Linux) the constructor raises ``RuntimeError`` saying so.
+``metadata["render_fps"]`` is the scenario's control rate (one frame per
+``step``), so ``gymnasium.wrappers.RecordVideo`` plays in real time.
+
 ## Arguments
 
 ``gymnasium.make("FTI/ForceTracking-v0", scenario="paper/fig6", x_dc_scale_m=0.2,
@@ -73,6 +90,13 @@ running env continues identically.
 
 ## Version History
 
+- v0, declarations only, not a new version: the observation Box's bounds are finite (they were +-inf),
+  ``render_fps`` is the control rate (it was 50 at 500 Hz), and ``human`` and ``depth_array`` rendering.
+  No number the env produces changed: every observation it returned on the shipped suites already lay
+  inside the new bounds, the clip of f, e_f and de_f/dt changes no value there, and reward, dynamics and
+  termination are untouched, so results and trained policies stay valid. A new version is for a change
+  of what the env computes (Gymnasium's rule); v0 is the benchmark's scored env, and a new id for a
+  change of what it declares would split its results for nothing.
 - v0, benchmark v2 revision (the suites' version bumped with it): the wall is refreshed before every
   physics substep, so the applied and the reported force agree at stiffness switches and profile
   kinks; the step profile is a ramp; stricter action checks; ``inner_loop`` gains argument.
@@ -83,6 +107,9 @@ from __future__ import annotations
 
 import copy
 import math
+import os
+import sys
+import time
 from dataclasses import dataclass
 from typing import Any
 
@@ -115,6 +142,14 @@ if _OBS_WRITE_ORDER != obs_layout.FIELDS:
 _sample_kernel = sample_kernel.sample
 
 
+def display_available() -> bool:
+    """Whether a window can be opened for ``render_mode="human"``: on Linux and the BSDs, an X11 or
+    Wayland display named in the environment; elsewhere (macOS, Windows) the desktop is assumed."""
+    if sys.platform.startswith(("linux", "freebsd", "openbsd", "netbsd")):
+        return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    return True
+
+
 def _speed2_below_limit(s: float, qvel: np.ndarray) -> bool:
     """``np.dot(qvel, qvel) < MAX_JOINT_SPEED_RAD_S**2``, the same decision, mostly without the BLAS call.
     ``s`` is the plain left-to-right sum of the 7 squares (the sample kernel's): any rounded sum of them
@@ -144,7 +179,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
     :meth:`_after_step` (time, wall state, force, sensor, force error), :meth:`_observation`,
     :meth:`_reward` and :meth:`_termination`."""
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+    metadata = {"render_modes": ["human", "rgb_array", "depth_array"], "render_fps": 500}
 
     def __init__(self, scenario: Any = "paper/fig6", x_dc_scale_m: float = 0.2, de_f_cutoff_hz: float = 50.0,
                  smooth_weight: float = 1.0, termination_penalty: float = 100.0,
@@ -159,6 +194,10 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self.termination_penalty = non_negative("termination_penalty", termination_penalty)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ConfigError(f"render_mode: {render_mode!r} is not one of {[None, *self.metadata['render_modes']]}")
+        if render_mode == "human" and not display_available():
+            raise RuntimeError("render_mode='human' needs a display for MuJoCo's viewer, and no display was found "
+                               "(neither DISPLAY nor WAYLAND_DISPLAY is set); use render_mode='rgb_array' or "
+                               "'depth_array' for off-screen frames")
         self.render_mode = render_mode
         width, height = as_int("width", width, low=16), as_int("height", height, low=16)
 
@@ -180,10 +219,16 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         self._bind_views()
 
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
-        self.observation_space = spaces.Box(-np.inf, np.inf, shape=(obs_layout.SIZE,), dtype=np.float32)
+        self._obs_low, self._obs_high = obs_layout.bounds(self.x_dc_scale_m)
+        self.observation_space = spaces.Box(self._obs_low, self._obs_high, dtype=np.float32)
+        # the bounds of the fields the physics does not bound (f, e_f, de_f/dt), clipped in _observation
+        self._clip_bounds = obs_layout.clipped_bounds()
         self.scenario: Scenario = self.source if isinstance(self.source, Scenario) else self.source.sample(
             np.random.default_rng(0))
+        self._set_render_fps()
         self._renderer = None
+        self._viewer = None  # render_mode "human": MuJoCo's passive viewer, opened at the first frame
+        self._next_frame_s = 0.0  # the wall-clock time the next human frame is due (real-time pacing)
         self._width, self._height = int(width), int(height)
         self._episode_end: str | None = "not started"  # why step() must wait for reset(), or None
 
@@ -194,7 +239,7 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         memo[id(self)] = new
         for key, value in self.__dict__.items():
             if key not in self._VIEWS:
-                setattr(new, key, None if key == "_renderer" else copy.deepcopy(value, memo))
+                setattr(new, key, None if key in ("_renderer", "_viewer") else copy.deepcopy(value, memo))
         new._bind_views()
         return new
 
@@ -211,6 +256,10 @@ class ForceTrackingEnv(gym.Env, EzPickle):
     def dt(self) -> float:
         """Control period (s)."""
         return self.scenario.control_period_s
+
+    def _set_render_fps(self) -> None:
+        """``metadata["render_fps"]``: the scenario's control rate, one frame per step."""
+        self.metadata = {**type(self).metadata, "render_fps": int(round(self.scenario.control_hz))}
 
     def set_inner_loop_gains(self, gains: Any) -> None:
         """Change the inner loop's gains (:class:`fti_env.arm.InnerLoopGains` or a mapping of its
@@ -285,7 +334,10 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         smp = self._sample = self._measure(sc.force(0.0), x, z)
         self._e_f = smp.f_d_n - smp.f_measured_n
         self._de_f = 0.0
+        self._set_render_fps()
         obs = self._observation()
+        if self.render_mode == "human":
+            self.render()
         return obs, self._info(smp, 0.0, 0.0, 0.0, False)
 
     def step(self, action):
@@ -305,6 +357,8 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         info = self._info(smp, r_force, r_smooth, r_term, a != a_raw)
         if terminated:
             info["termination_reason"] = reason
+        if self.render_mode == "human":
+            self.render()
         return obs, r_force + r_smooth + r_term, terminated, truncated, info
 
     # ------------------------------------------------------------------ stages
@@ -377,11 +431,14 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         return smp
 
     def _observation(self) -> np.ndarray:
-        """The observation (:mod:`fti_env.observation`); after a divergence, the last finite one."""
+        """The observation (:mod:`fti_env.observation`), f, e_f and de_f/dt clipped to their bounds (the
+        other fields lie inside theirs by the physics and validation); after a divergence, the last finite one."""
         smp = self._sample
         if not smp.diverged:
             ws = self._ws  # the tool's x and s at this sample; its velocity read with them (ds/dt = dz/dt)
-            self._obs_values = (smp.f_measured_n, smp.f_d_n, self._e_f, self._de_f, ws.x_m,  # _OBS_WRITE_ORDER
+            f_lo, f_hi, e_lo, e_hi, de_lo, de_hi = self._clip_bounds
+            self._obs_values = (min(f_hi, max(f_lo, smp.f_measured_n)), smp.f_d_n,  # _OBS_WRITE_ORDER
+                                min(e_hi, max(e_lo, self._e_f)), min(de_hi, max(de_lo, self._de_f)), ws.x_m,
                                 self._xdot, ws.s_m, self._zdot, self._x_d_m, self._x_dc,
                                 min(1.0, self._t / self._duration_s))
         return np.array(self._obs_values, np.float32)  # a new array each step, from the last finite values
@@ -426,6 +483,15 @@ class ForceTrackingEnv(gym.Env, EzPickle):
         if self.render_mode is None:
             gym.logger.warn("render() called without render_mode; make the env with render_mode='rgb_array'")
             return None
+        if self.render_mode == "human":
+            self._render_human()
+            return None
+        if self.render_mode == "depth_array":
+            if self._renderer is None:
+                self._renderer = mujoco.Renderer(self.model, height=self._height, width=self._width)
+                self._renderer.enable_depth_rendering()
+            self._renderer.update_scene(self.data, camera="side")
+            return self._renderer.render()  # (height, width) float32, metres from the camera
         if self._renderer is None:
             from gymnasium.envs.mujoco.mujoco_rendering import MujocoRenderer
 
@@ -433,7 +499,30 @@ class ForceTrackingEnv(gym.Env, EzPickle):
                                             camera_name="side")
         return self._renderer.render(self.render_mode)
 
+    def _render_human(self) -> None:
+        """Show the current state in MuJoCo's passive viewer (opened at the first call, from the ``side``
+        camera), one frame per control period of wall-clock time."""
+        if self._viewer is None:
+            import mujoco.viewer
+
+            self._viewer = mujoco.viewer.launch_passive(self.model, self.data)
+            self._viewer.cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
+            self._viewer.cam.fixedcamid = self.model.camera("side").id
+            self._next_frame_s = time.perf_counter()
+        if not self._viewer.is_running():  # the user closed the window: stop showing, keep stepping
+            return
+        self._viewer.sync()
+        self._next_frame_s += self.dt
+        wait = self._next_frame_s - time.perf_counter()
+        if wait > 0:
+            time.sleep(wait)
+        else:  # behind real time: do not try to catch up
+            self._next_frame_s = time.perf_counter()
+
     def close(self):
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+        if self._viewer is not None:
+            self._viewer.close()
+            self._viewer = None

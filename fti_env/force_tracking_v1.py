@@ -1,8 +1,8 @@
-"""``FTI/ForceTracking-v1``: ``FTI/ForceTracking-v0`` with a reward that ending early never pays,
-an optional normalised observation, and ``render_fps`` from the control period.
+"""``FTI/ForceTracking-v1``: ``FTI/ForceTracking-v0`` with a reward that ending early never pays and
+an optional normalised observation.
 
-The arm, the wall, the scenario and the action are those of v0 (:mod:`fti_env.force_tracking_v0`);
-v0 stays as it was (frozen).
+The arm, the wall, the scenario, the action and the observation are those of v0
+(:mod:`fti_env.force_tracking_v0`); v0 stays as it was (frozen; the benchmark scores on it).
 
 ## Action Space
 
@@ -17,8 +17,9 @@ real finite number of shape (1,) raises ``ValueError``.
 
 ## Observation Space
 
-``Box(-inf, inf, (11,), float32)``. With ``normalize_obs=False`` (default) the fields are v0's, in SI
-units; with ``normalize_obs=True`` each is ``(value - offset) / scale``
+``Box(low, high, (11,), float32)``. With ``normalize_obs=False`` (default) the fields are v0's, in SI
+units, with v0's bounds (:mod:`fti_env.observation`: what bounds each field, and which are clipped);
+with ``normalize_obs=True`` each field and its bounds are ``(value - offset) / scale``
 (:func:`fti_env.observation.normalize`, which a controller can also apply to a v0 observation):
 
 | idx | name            | meaning                                   | offset | scale            |
@@ -59,10 +60,13 @@ x_dc_scale_m=0.2, de_f_cutoff_hz=50.0, smooth_weight=1.0, termination_penalty=1.
 normalize_obs=False, inner_loop=None, render_mode=None, width=640, height=480)``.
 
 ``metadata["render_fps"]`` is the scenario's control rate (one rendered frame per control step), so
-``gymnasium.wrappers.RecordVideo`` plays in real time.
+``gymnasium.wrappers.RecordVideo`` plays in real time. Rendering (``human``, ``rgb_array``,
+``depth_array``) is v0's.
 
 ## Version History
 
+- v1, metadata (no number the env produces changed, as v0's entry of the same date): finite observation
+  bounds, ``human`` and ``depth_array`` rendering.
 - v1: termination penalty covering the rest of the episode; ``normalize_obs``; ``render_fps`` from dt.
 - v0: first release (:mod:`fti_env.force_tracking_v0`).
 """
@@ -72,6 +76,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from gymnasium import spaces
 from gymnasium.utils import EzPickle
 
 from fti_env import observation as obs_layout
@@ -97,15 +102,10 @@ class ForceTrackingEnvV1(ForceTrackingEnv):
         EzPickle.__init__(self, scenario, x_dc_scale_m, de_f_cutoff_hz, smooth_weight, termination_penalty,
                           normalize_obs, inner_loop, render_mode, width, height)
         self.normalize_obs = normalize_obs
-        self._set_render_fps()
-
-    def _set_render_fps(self) -> None:
-        self.metadata = {**type(self).metadata, "render_fps": int(round(self.scenario.control_hz))}
-
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
-        obs, info = super().reset(seed=seed, options=options)
-        self._set_render_fps()
-        return obs, info
+        if normalize_obs:  # the normalisation is affine with positive scales: it maps the bounds to the bounds
+            self.observation_space = spaces.Box(obs_layout.normalize(self._obs_low, self.x_dc_scale_m),
+                                                obs_layout.normalize(self._obs_high, self.x_dc_scale_m),
+                                                dtype=np.float32)
 
     def worst_rest_return(self, k: int) -> float:
         """The lowest return steps k+1..N could earn (<= 0): each step's reward is at least

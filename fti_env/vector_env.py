@@ -148,7 +148,9 @@ class ForceTrackingVectorEnv(VectorEnv, EzPickle):
         self.inner.gains.check_rate(self.period_s)
         self.sensor = SensorBank(n)
         self.single_action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
-        self.single_observation_space = spaces.Box(-np.inf, np.inf, shape=(obs_layout.SIZE,), dtype=np.float32)
+        self._obs_low, self._obs_high = obs_layout.bounds(self.x_dc_scale_m)  # the single env's Box
+        self._clip_bounds = obs_layout.clipped_bounds()  # f, e_f and de_f/dt, clipped as the single env does
+        self.single_observation_space = spaces.Box(self._obs_low, self._obs_high, dtype=np.float32)
         self.action_space = batch_space(self.single_action_space, n)
         self.observation_space = batch_space(self.single_observation_space, n)
 
@@ -366,7 +368,9 @@ class ForceTrackingVectorEnv(VectorEnv, EzPickle):
         at = self._rows(ids)
         pos = ph.site_xpos[at, ph.site]
         vel = object_velocity(ph.cvel[at, ph.body], pos, ph.subtree_com[at, ph.root])
-        cols = (self.f_meas[at], self.f_d[at], self.e_f[at], self.de_f[at], pos[:, 0], vel[:, 3],
+        f_lo, f_hi, e_lo, e_hi, de_lo, de_hi = self._clip_bounds
+        cols = (np.clip(self.f_meas[at], f_lo, f_hi), self.f_d[at], np.clip(self.e_f[at], e_lo, e_hi),
+                np.clip(self.de_f[at], de_lo, de_hi), pos[:, 0], vel[:, 3],
                 pos[:, 2] - self.z0[at], vel[:, 5], self.x_d[at], self.x_dc[at],
                 np.minimum(1.0, self.k[at] * self.period_s / self.duration[at]))
         self._obs[at] = np.stack(cols, axis=1)  # float64 columns rounded to the float32 layout, as one by one
@@ -640,6 +644,11 @@ class ForceTrackingVectorEnvV1(ForceTrackingVectorEnv):
                           termination_penalty=termination_penalty, normalize_obs=normalize_obs, nthread=nthread,
                           render_mode=render_mode, inner_loop=inner_loop)
         self.normalize_obs = normalize_obs
+        if normalize_obs:  # the single v1 env's normalised Box
+            self.single_observation_space = spaces.Box(obs_layout.normalize(self._obs_low, self.x_dc_scale_m),
+                                                       obs_layout.normalize(self._obs_high, self.x_dc_scale_m),
+                                                       dtype=np.float32)
+            self.observation_space = batch_space(self.single_observation_space, num_envs)
 
     def _terminal_reward(self, ids: np.ndarray, k: np.ndarray) -> np.ndarray:
         per_step = v1.WORST_FORCE_REWARD + self.smooth_weight * v1.MAX_ACTION_JUMP**2

@@ -12,6 +12,7 @@ from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 from agents.gain_schedule import CENTRE, GAIN_ORDER, HIGH, LOW, action_to_gains, gains_to_action
 from agents.policy_controller import load_policy_controller
+from conftest import making
 from baselines.lee_buss import LeeBuss
 from fti_env.validation import ConfigError
 
@@ -39,13 +40,15 @@ def test_paper_preset_is_inside_the_range_and_inverse_holds():
 
 
 def test_gain_env_passes_both_checkers():
-    env = gym.make("FTI/GainTuning-v0")
+    with making("FTI/GainTuning-v0"):  # the frozen env the shipped ppo and sac policies run on
+        env = gym.make("FTI/GainTuning-v0")
     check_env(env.unwrapped, skip_render_check=True)
     sb3_check_env(env.unwrapped)
 
 
 def test_gain_env_reward_terms_and_decision_length():
-    env = gym.make("FTI/GainTuning-v0", scenario="paper/fig6", control_steps_per_decision=10)
+    with making("FTI/GainTuning-v0"):
+        env = gym.make("FTI/GainTuning-v0", scenario="paper/fig6", control_steps_per_decision=10)
     obs, _ = env.reset(seed=0)
     for _ in range(20):
         obs, r, term, trunc, info = env.step(np.zeros(3, np.float32))
@@ -83,7 +86,8 @@ def test_env_and_policy_controller_share_one_gain_schedule(n_per_decision, ampli
     from fti_env.scenario_catalog import load_scenario
 
     scenario = load_scenario("random/train").sample(np.random.default_rng(5))  # one concrete wall, noisy sensor
-    env = gym.make("FTI/GainTuning-v0", scenario=scenario.to_config(), control_steps_per_decision=n_per_decision)
+    with making("FTI/GainTuning-v0"):
+        env = gym.make("FTI/GainTuning-v0", scenario=scenario.to_config(), control_steps_per_decision=n_per_decision)
     obs, _ = env.reset(seed=11)
     env_feats, env_force = [obs], []
     for a in actions[:n_dec]:
@@ -110,7 +114,8 @@ def test_env_and_policy_controller_share_one_gain_schedule(n_per_decision, ampli
 
 def test_gain_env_is_deterministic_per_seed():
     def run(seed):
-        env = gym.make("FTI/GainTuning-v0")
+        with making("FTI/GainTuning-v0"):
+            env = gym.make("FTI/GainTuning-v0")
         obs, _ = env.reset(seed=seed)
         out = [obs]
         for k in range(30):
@@ -131,7 +136,7 @@ def _evaluator(n=1):
 
 
 def _tiny_config(tmp_path, algo="ppo"):
-    cfg = {"FTI/GainTuning-v0": {
+    cfg = {"FTI/GainTuning-v1": {
         "n_timesteps": 512, "policy": "MlpPolicy", "n_envs": 2,
         "normalize": {"norm_obs": True, "norm_reward": True, "gamma": 0.98},
         "env_kwargs": {"scenario": "random/train", "control_steps_per_decision": 10},
@@ -178,16 +183,16 @@ def test_config_typo_is_rejected(tmp_path):
 
     path = _tiny_config(tmp_path)
     cfg = yaml.safe_load(path.read_text())
-    cfg["FTI/GainTuning-v0"]["learnig_rate"] = 1e-3
+    cfg["FTI/GainTuning-v1"]["learnig_rate"] = 1e-3
     path.write_text(yaml.safe_dump(cfg))
     with pytest.raises(ConfigError, match="learnig_rate"):
         load_config(path, "ppo")
-    del cfg["FTI/GainTuning-v0"]["learnig_rate"]
-    cfg["FTI/GainTuning-v0"]["eval_freq"] = 10  # RL Zoo would hand it to PPO: it belongs under `fti`
+    del cfg["FTI/GainTuning-v1"]["learnig_rate"]
+    cfg["FTI/GainTuning-v1"]["eval_freq"] = 10  # RL Zoo would hand it to PPO: it belongs under `fti`
     path.write_text(yaml.safe_dump(cfg))
     with pytest.raises(ConfigError, match="under the top-level key 'fti'"):
         load_config(path, "ppo")
-    cfg["FTI/GainTuning-v0"].pop("eval_freq")
+    cfg["FTI/GainTuning-v1"].pop("eval_freq")
     cfg["fti"]["eval_frq"] = 10
     path.write_text(yaml.safe_dump(cfg))
     with pytest.raises(ConfigError, match="eval_frq"):
@@ -235,7 +240,7 @@ def test_short_sac_run_resumes_with_its_replay_buffer(tmp_path):
 
     from agents.train import train
 
-    cfg = {"FTI/GainTuning-v0": {"n_timesteps": 300, "policy": "MlpPolicy", "n_envs": 1,
+    cfg = {"FTI/GainTuning-v1": {"n_timesteps": 300, "policy": "MlpPolicy", "n_envs": 1,
                                  "normalize": {"norm_obs": True, "norm_reward": False},
                                  "policy_kwargs": {"net_arch": [8, 8]}, "learning_starts": 50, "buffer_size": 1000,
                                  "batch_size": 32},
@@ -273,7 +278,8 @@ def test_policy_without_its_normalisation_statistics_is_refused(tmp_path):
 
 
 def test_rl_zoo_trains_on_the_shipped_config_and_its_log_dir_evaluates(tmp_path):
-    """`python -m rl_zoo3.train --env FTI/GainTuning-v0 --gym-packages fti --conf-file configs/agents/ppo.yml`
+    """`python -m rl_zoo3.train --env FTI/GainTuning-v1 --gym-packages fti --conf-file agents.zoo_gain_v1_ppo`
+    (the README's command: configs/agents/gain_v1_ppo.yml through the package)
     runs a few hundred steps; its log directory loads as a policy with its VecNormalize statistics."""
     pytest.importorskip("rl_zoo3", reason="RL Baselines3 Zoo (the `zoo` extra) is not installed")
     import pickle
@@ -283,25 +289,24 @@ def test_rl_zoo_trains_on_the_shipped_config_and_its_log_dir_evaluates(tmp_path)
     from stable_baselines3.common.vec_env import VecNormalize
 
     from fti.evaluation import run_one
-    from fti_env.config_files import config_path
     from fti_env.scenario_catalog import load_scenario
 
-    cmd = [sys.executable, "-m", "rl_zoo3.train", "--algo", "ppo", "--env", "FTI/GainTuning-v0", "--gym-packages",
-           "fti", "--conf-file", str(config_path("agents", "ppo.yml")), "-n", "256", "--log-folder",
+    cmd = [sys.executable, "-m", "rl_zoo3.train", "--algo", "ppo", "--env", "FTI/GainTuning-v1", "--gym-packages",
+           "fti", "--conf-file", "agents.zoo_gain_v1_ppo", "-n", "256", "--log-folder",
            str(tmp_path / "logs"), "--eval-freq", "-1", "--seed", "0",
            "-params", "n_envs:2", "n_steps:128", "batch_size:64", "n_epochs:1"]
     done = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
-    log_dir = tmp_path / "logs" / "ppo" / "FTI-GainTuning-v0_1"
+    log_dir = tmp_path / "logs" / "ppo" / "FTI-GainTuning-v1_1"
     ctrl = load_policy_controller(str(log_dir))
-    with open(log_dir / "FTI-GainTuning-v0" / "vecnormalize.pkl", "rb") as fh:
+    with open(log_dir / "FTI-GainTuning-v1" / "vecnormalize.pkl", "rb") as fh:
         saved = pickle.load(fh)
     assert isinstance(saved, VecNormalize) and saved.obs_rms.count > 256  # statistics of the run's 256+ steps
     np.testing.assert_array_equal(ctrl.normalizer.obs_rms.mean, saved.obs_rms.mean)
     assert ctrl.n == 10  # the config's env_kwargs reached the controller
     ep = run_one(f"policy:{log_dir}", load_scenario("paper/fig6").to_config(), seed=0)
     assert np.isfinite(ep["score"]) and np.all(np.isfinite(ep["trace"]["f_true_n"]))
-    (log_dir / "FTI-GainTuning-v0" / "vecnormalize.pkl").unlink()
+    (log_dir / "FTI-GainTuning-v1" / "vecnormalize.pkl").unlink()
     with pytest.raises(ConfigError, match="no VecNormalize statistics"):
         load_policy_controller(str(log_dir))
 

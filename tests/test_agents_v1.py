@@ -5,6 +5,7 @@ import math
 import gymnasium as gym
 import numpy as np
 import pytest
+from conftest import making
 
 from agents.domain_randomization import DomainRandomization
 from agents.gain_tuning_v1 import K_E_PRIOR_N_PER_M, GainSchedulerV1, StiffnessEstimate
@@ -46,7 +47,8 @@ def test_residual_at_zero_is_its_base_law_exactly():
     from fti_env.scenario_catalog import load_scenario
 
     sc = load_scenario("random/train").sample(np.random.default_rng(2))
-    env = gym.make("FTI/Residual-v0", scenario=sc.to_config(), base="lee_buss:tuned", control_steps_per_decision=3)
+    with making("FTI/Residual-v0"):  # the frozen env the shipped residual_sc and residual_lb runs trained on
+        env = gym.make("FTI/Residual-v0", scenario=sc.to_config(), base="lee_buss:tuned", control_steps_per_decision=3)
     env.reset(seed=4)
     forces = []
     while True:
@@ -95,7 +97,8 @@ def test_v1_envs_and_their_policy_controllers_share_one_schedule(env_id, kwargs)
     from fti_env.scenario_catalog import load_scenario
 
     sc = load_scenario("random/train").sample(np.random.default_rng(5))
-    env = gym.make(env_id, scenario=sc.to_config(), **kwargs)
+    with making(env_id):
+        env = gym.make(env_id, scenario=sc.to_config(), **kwargs)
     shape = env.action_space.shape
     actions = np.random.default_rng(3).uniform(-0.3, 0.3, size=(41, *shape)).astype(np.float32)
     obs, _ = env.reset(seed=11)
@@ -204,7 +207,8 @@ def test_residual_trains_on_the_vector_env_or_randomised_on_dummy_vec_env(tmp_pa
            "fti": {"eval_freq": 10**9, "n_eval_episodes": 1, "checkpoint_freq": 10**9}}
     path = tmp_path / "residual.yml"
     path.write_text(yaml.safe_dump(cfg))
-    s = train("ppo", path, None, seed=0, run_dir=tmp_path / "run", progress=False)
+    with making("FTI/Residual-v0"):
+        s = train("ppo", path, None, seed=0, run_dir=tmp_path / "run", progress=False)
     assert s["timesteps"] >= 256
     monitors = sorted(p.name for p in (tmp_path / "run" / "monitor").iterdir())
     # randomised: one Monitor CSV per DummyVecEnv sub-env; else the native vector env's VecMonitor file
@@ -213,17 +217,18 @@ def test_residual_trains_on_the_vector_env_or_randomised_on_dummy_vec_env(tmp_pa
 
 
 def test_shipped_configs_train_on_the_native_vector_env():
-    """Every shipped config of an env id with a vector env (all but Residual-v1), unless randomised, trains on it
+    """Every shipped config, unless randomised or of an id that trains faster on DummyVecEnv (Residual-v1), trains
+    on its vector env
     with several sub-envs; SAC's updates per decision stay one (gradient_steps = n_envs at train_freq 1)."""
     import gymnasium as gym
 
-    from agents.train import load_config
+    from agents.train import DUMMY_VEC_ENV_IDS, load_config
     from fti_env.config_files import config_path
 
     for path in sorted(config_path("agents", "ppo.yml").parent.glob("*.yml")):
         algo = "sac" if path.stem == "sac" else "ppo"
         env_id, cfg, _ = load_config(path, algo)
-        if cfg.get("env_kwargs", {}).get("randomize") or env_id == "FTI/Residual-v1":
+        if cfg.get("env_kwargs", {}).get("randomize") or env_id in DUMMY_VEC_ENV_IDS:
             continue
         assert gym.spec(env_id).vector_entry_point is not None and cfg["n_envs"] > 1, path.name
         if algo == "sac":

@@ -113,7 +113,7 @@ def test_several_controllers_in_one_batch_give_each_its_own_results(tmp_path):
         got_path = tmp_path / "batched" / f"{spec.replace(':', '-')}.json"
         ref, got = read_results(ref_path), read_results(got_path)
         assert got.pop("run_with") == specs
-        for key in ("created_utc", "wall_time_s", "workers", "_path"):
+        for key in ("created_utc", "wall_time_s", "workers", "machine", "_path"):
             ref.pop(key), got.pop(key)
         assert got == ref
         for a, b in zip(load_traces(ref_path), load_traces(got_path)):
@@ -158,7 +158,7 @@ def test_methods_in_one_batch_give_each_the_results_of_its_own_eval(tmp_path):
         ref, got = read_results(ref_path), read_results(tmp_path / "batched" / f"method-{folder.name}.json")
         assert got["runs"] == [f"policy:{r}" for r in runs] and got["kind"] == "method"
         assert got.pop("run_with") == ["lee_buss:tuned", "gains", "resid"]
-        for key in ("created_utc", "wall_time_s", "workers", "_path"):
+        for key in ("created_utc", "wall_time_s", "workers", "machine", "_path"):
             ref.pop(key), got.pop(key)
         assert got == ref
         for a, b in zip(load_traces(ref_path), load_traces(tmp_path / "batched" / f"method-{folder.name}.json")):
@@ -182,7 +182,7 @@ def test_bad_methods_are_refused_before_any_work(tmp_path, capsys, monkeypatch):
     (empty / "seed1" / "model.zip").unlink()
     out = ["--suite", "paper", "--quiet", "--out-dir", str(tmp_path / "out")]
     for argv, match in (
-            (["--methods", str(tmp_path / "none")], r"--methods: '.*none' is not a folder"),
+            (["--methods", str(tmp_path / "none")], r"--methods: '.*none' is neither a shipped method .* nor a folder"),
             (["--methods", str(one)], r"--methods: '.*one' holds 1 training run folders seed<k>/; a method is two"),
             (["--methods", str(empty)], r"--methods: \['.*empty/seed1'\] hold no model.zip"),
             (["--methods", str(same_a), str(same_b)], r"--methods: a method is named by its folder; \['same'\] named"),

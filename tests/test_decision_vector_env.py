@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import agents  # noqa: F401  (registers the ids)
+from conftest import making
 from fti_env.validation import ConfigError
 
 def _short_family():
@@ -33,9 +34,11 @@ SHORT_FAMILY = _short_family()
 ])
 def test_sub_envs_equal_single_decision_envs(env_id, kwargs):
     n, seed = 4, 9
-    venv = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", scenario=SHORT_FAMILY,
-                        **kwargs)
-    envs = [gym.make(env_id, scenario=SHORT_FAMILY, **kwargs).unwrapped for _ in range(n)]
+    with making(env_id):
+        venv = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", scenario=SHORT_FAMILY,
+                            **kwargs)
+    with making(env_id):
+        envs = [gym.make(env_id, scenario=SHORT_FAMILY, **kwargs).unwrapped for _ in range(n)]
     fv, iv = venv.reset(seed=seed)
     for i, e in enumerate(envs):
         f, info = e.reset(seed=seed + i)

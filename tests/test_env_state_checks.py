@@ -12,23 +12,25 @@ import numpy as np
 import pytest
 
 import fti  # noqa: F401  (registers every id)
-from conftest import short_scenario
+from conftest import making, short_scenario
 
 SCENARIO = short_scenario("paper/fig6", 0.3)  # 150 control steps: 15 GainTuning decisions
 DECISION_IDS = ["FTI/GainTuning-v0", "FTI/GainTuning-v1", "FTI/Residual-v0", "FTI/Residual-v1"]
 VECTOR_IDS = ["FTI/ForceTracking-v0", "FTI/ForceTracking-v1", "FTI/GainTuning-v0", "FTI/GainTuning-v1",
-              "FTI/Residual-v0"]
+              "FTI/Residual-v0", "FTI/Residual-v1"]
 N_ENVS = 2
 BEFORE_RESET = r"step\(\) called before reset\(\); call reset\(\) first"
 
 
 def _make(env_id):
-    return gym.make(env_id, scenario=SCENARIO).unwrapped
+    with making(env_id):  # the frozen ids are checked as well (Gymnasium says they are out of date)
+        return gym.make(env_id, scenario=SCENARIO).unwrapped
 
 
 def _make_vec(env_id):
-    return gym.make_vec(env_id, num_envs=N_ENVS, vectorization_mode="vector_entry_point",
-                        scenario=SCENARIO).unwrapped
+    with making(env_id):
+        return gym.make_vec(env_id, num_envs=N_ENVS, vectorization_mode="vector_entry_point",
+                            scenario=SCENARIO).unwrapped
 
 
 def _pickled(env):

@@ -12,7 +12,7 @@ from fti_env.scenario import Scenario
 from fti_env.scenario_catalog import load_scenario
 from fti_env.validation import ConfigError
 
-VOLATILE = ("wall_time_s", "created_utc", "workers", "git_commit")  # when and where it ran
+VOLATILE = ("wall_time_s", "created_utc", "workers", "git_commit", "machine")  # when and where it ran
 
 
 def _suite():
@@ -84,6 +84,7 @@ def test_bad_input(tmp_path):
 
 
 def test_a_ray_address_that_does_not_answer_is_refused_before_any_episode(tmp_path, monkeypatch):
+    pytest.importorskip("ray", reason="the ray extra is not installed")
     monkeypatch.setenv("RAY_ADDRESS", "127.0.0.1:1")
     with pytest.raises(ConfigError, match="does not answer"):
         run_shard(_plan(), tmp_path / "r.jsonl", "0/1", executor="ray")
@@ -116,6 +117,7 @@ def test_cli_shards_and_merge(tmp_path):
 
 @pytest.mark.slow
 def test_ray_shard_merges_to_the_local_results(tmp_path):
+    pytest.importorskip("ray", reason="the ray extra is not installed")
     suite = _suite()
     ref, _ = evaluate("lee_buss:tuned", suite, progress=False)
     plan = _plan(suite=suite)

@@ -4,7 +4,8 @@
 # first contact (push factor B, stop fraction phi; a = 0 is B = 3, phi = 0.6), one decision per control step
 # while the boost is on, then the law alone (the rest's reward in the final step).
 # Budget (docs/agents.md "Residual v1"): 30000 decisions (env steps) per seed, 5 seeds, PPO, DummyVecEnv
-# (no native vector env for v1), torch 1 thread, two seeds at a time on the shared 2-core machine.
+# (faster here than v1's native vector env, whose step waits for the longest decision window in the batch:
+# agents/train.py DUMMY_VEC_ENV_IDS), torch 1 thread, two seeds at a time on the shared 2-core machine.
 # horizon_s 0.3: the reward stops at 0.3 s in training (the first contact and its settling; after it the law
 # alone, hardly changed by the boost: only variance); evaluation (fti eval --policy) plays whole episodes.
 # gamma 1: the return is the score's squared error summed over the episode (no discount), the rest's reward
