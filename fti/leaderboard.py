@@ -22,10 +22,11 @@ kind ``controller``: not a policy, not a learned method) by
 learned method's training runs resampled too) and the probability of
 improvement with its CI. A row whose difference CI contains 0 is marked
 **tied** (:func:`fti.score.tied`). Under each table, the suite's **minimum
-detectable difference** (95 %, 80 % power, :func:`fti.score.minimum_detectable_difference`):
-the median over the suite's other classical laws of their comparison's MDD
-against the best one; differences well below it are out of the suite's
-reach. :func:`write_profiles` draws each suite's performance profile (rliable:
+detectable difference** (95 %, 80 % power, :func:`fti.score.minimum_detectable_difference`)
+of the comparison of its two best classical laws: the smallest true gap at
+the top of the classical ranking that the suite finds 80 % of the time (a
+median over all classical laws would be set by the failing ones: one episode
+at the floor moves a scenario by about 190 points). :func:`write_profiles` draws each suite's performance profile (rliable:
 the fraction of runs x scenarios scoring above tau) beside the Markdown.
 """
 
@@ -124,17 +125,17 @@ def run_scores(r: dict) -> dict[str, list[float]]:
 def versus_best_classical(results: list[dict]) -> dict:
     """One suite's rows against its best classical law: ``reference`` (its controller name, None without a
     classical row), ``rows`` ({controller: :func:`fti.score.paired` of the row minus the reference}, the
-    reference itself left out) and ``minimum_detectable_difference`` (the median over the other classical rows'
-    comparisons; None with fewer than two classical rows)."""
+    reference itself left out), ``runner_up`` (the second-best classical law) and
+    ``minimum_detectable_difference`` (of the runner-up's comparison; None with fewer than two classical rows)."""
     classical = [r for r in ranked(results) if r["kind"] == "controller"]
     if not classical:
-        return {"reference": None, "rows": {}, "minimum_detectable_difference": None}
+        return {"reference": None, "rows": {}, "runner_up": None, "minimum_detectable_difference": None}
     ref = classical[0]
     ref_scores = run_scores(ref)
     rows = {r["controller"]: paired(run_scores(r), ref_scores) for r in results if r is not ref}
-    mdds = [rows[r["controller"]]["minimum_detectable_difference"] for r in classical[1:]]
-    return {"reference": ref["controller"], "rows": rows,
-            "minimum_detectable_difference": float(np.median(mdds)) if mdds else None}
+    runner_up = classical[1]["controller"] if len(classical) > 1 else None
+    return {"reference": ref["controller"], "rows": rows, "runner_up": runner_up,
+            "minimum_detectable_difference": rows[runner_up]["minimum_detectable_difference"] if runner_up else None}
 
 
 def _difference_cells(name: str, vs: dict) -> list[str]:
@@ -183,10 +184,9 @@ def mdd_line(suite_rows: list[dict], vs: dict) -> str:
     n = suite_rows[0]["aggregate"]["score"]["n_scenarios"]
     if vs["minimum_detectable_difference"] is None:
         return f"Minimum detectable difference: n/a (fewer than two classical laws on this suite; {n} scenarios)."
-    n_other = sum(r["kind"] == "controller" for r in suite_rows) - 1
     return (f"Minimum detectable difference (95 %, 80 % power, paired over the {n} scenarios): "
-            f"**{vs['minimum_detectable_difference']:.2f} points**, the median over the other {n_other} classical "
-            f"laws of (1.96 + 0.84) x the bootstrap SE of their paired difference against `{vs['reference']}`. "
+            f"**{vs['minimum_detectable_difference']:.2f} points**, (1.96 + 0.84) x the bootstrap SE of the paired "
+            f"difference of the two best classical laws, `{vs['runner_up']}` - `{vs['reference']}`. "
             f"*tied*: the difference's 95 % CI contains 0.")
 
 

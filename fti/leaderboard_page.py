@@ -15,7 +15,7 @@ the suite's ceiling, shown above the ranking and in the plot; today's results ca
                  "n_scenarios", "scenarios": [scenario names],
                  "ceiling": a row or null,
                  "best_classical": its controller name or null,
-                 "minimum_detectable_difference": points or null,
+                 "minimum_detectable_difference": points or null (the two best classical laws' comparison),
                  "rows": [{"rank", "tied", "controller", "kind", "note", "n_runs",
                            "versus_best_classical": {"mean_difference", "ci_low", "ci_high",
                                                      "probability_of_improvement", "poi_ci_low",

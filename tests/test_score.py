@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from fti.metrics import episode_metrics
-from fti.score import (FLOOR_SCORE, aggregate, episode_score, iqm, nested_bootstrap, paired,
+from fti.score import (FLOOR_SCORE, aggregate, episode_score, iqm, paired,
                        probability_of_improvement, reference_rms_n, wilson_interval)
 from fti.suites import load_suite
 from fti_env.scenario_catalog import load_scenario
@@ -99,12 +99,9 @@ def test_headline_is_the_mean_of_scenario_means():
 
 
 def test_bit_identical_seeds_do_not_narrow_the_ci():
-    """Nested resampling: a scenario run twice with identical results counts once."""
+    """A scenario's seeds enter as their mean: a scenario run twice with identical results counts once."""
     rng = np.random.default_rng(3)
     x = rng.normal(60, 15, size=30)
-    once = nested_bootstrap([np.array([v]) for v in x])
-    twice = nested_bootstrap([np.array([v, v]) for v in x])
-    np.testing.assert_allclose(once, twice)
     names = [f"s{i}" for i in range(30)]
     a1 = aggregate(names, x, [False] * 30)
     a2 = aggregate(names * 2, np.concatenate([x, x]), [False] * 60)
