@@ -67,8 +67,7 @@ def orientation_quat(normal: np.ndarray) -> np.ndarray:
     x = np.stack([y[:, 1] * z[:, 2] - y[:, 2] * z[:, 1], y[:, 2] * z[:, 0] - y[:, 0] * z[:, 2],
                   y[:, 0] * z[:, 1] - y[:, 1] * z[:, 0]], axis=1)
     out = np.empty((len(n), 4))
-    mat = np.empty(9)
+    mats = np.stack([x, y, z], axis=2).reshape(len(n), 9)  # row i: the matrix with columns x, y, z, row by row
     for i in range(len(n)):
-        mat[:] = np.stack([x[i], y[i], z[i]], axis=1).ravel()
-        mujoco.mju_mat2Quat(out[i], mat)
+        mujoco.mju_mat2Quat(out[i], mats[i])
     return out

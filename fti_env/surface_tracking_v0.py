@@ -12,7 +12,10 @@ motion loop (:mod:`fti_env.arm`) makes the tool tip track ``x_c = x_d - x_dc`` w
 nominal normal at the current path point; ``x_d`` lies ``x_d_depth_m`` below the nominal path along its
 normal (the paper's position-based impedance structure, Lee & Buss 2008, Fig. 3, in three dimensions). The
 contact (:mod:`fti_env.surface_contact`): a spring ``f_n = k_e(t) p`` (+ optional damping) along the true
-normal, Coulomb friction mu with a regularisation of stick and slip.
+normal, Coulomb friction mu with a regularisation of stick and slip. A row's true surface is queried once per
+control step at the tool sphere's centre, inside the contact kernel, by the compiled query
+(:mod:`fti_env.surfaces.compiled`, within 1e-12 of the numpy reference; a plain plane row uses its plane
+directly).
 
 Everything is written once on arrays of N rows (:class:`SurfaceTask`): ``gym.make_vec(...,
 vectorization_mode="vector_entry_point")`` steps N rows (:class:`SurfaceTrackingVectorEnv`) on MuJoCo's batch
@@ -104,6 +107,7 @@ control grid take 144 bytes per row and control step (92 MB for 256 rows of 5 s)
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import gymnasium as gym
@@ -128,6 +132,7 @@ from fti_env.surface_scenario import (
 )
 from fti_env.surface_stroke import tabulate
 from fti_env.surfaces import TOOL_RADIUS_M, Plane, render_geoms
+from fti_env.surfaces.compiled import SurfaceTable, query_point
 from fti_env.validation import ConfigError, as_int, choice, non_negative, positive
 from fti_env.vector_env import check_action_array, sub_env_seeds
 
@@ -187,13 +192,17 @@ def command_rows(rows, k, a, x_dc_scale_m, depth, tables, par0, site, root, cdof
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
-def contact_rows(rows, k_e, geo_closest, geo_normal, geo_sd, is_plane, plane_n, plane_c, b_c, mu, v_eps, radius_m,
+def contact_rows(rows, k_e, surf_kind, surf_pose, surf_shape, surf_bumps, surf_n_bumps, surf_features,
+                 surf_n_features, is_plane, plane_n, plane_c, b_c, mu, v_eps, radius_m,
                  center, tool_body, root, site_xpos, cvel, subtree_com, xipos, gear, bias, act, xfrc,
                  f_n, f_t, pen, k_e_now, n_true, c0):
     """The contact of rows ``rows`` at the current state (:func:`fti_env.surface_contact.contact_row`): a plane
-    row's geometry here, another row's from ``geo_*`` (its surface's query at the sphere's centre)."""
+    row's geometry here, another row's from its true surface's compiled query at the sphere's centre
+    (:func:`fti_env.surfaces.compiled.query_point`, the ``surf_*`` arrays of a
+    :class:`~fti_env.surfaces.compiled.SurfaceTable`)."""
     v = np.empty(3)
     closest, normal = np.empty(3), np.empty(3)
+    work = np.empty(32)
     for j in range(rows.shape[0]):
         i = rows[j]
         c = site_xpos[i, center]
@@ -205,9 +214,8 @@ def contact_rows(rows, k_e, geo_closest, geo_normal, geo_sd, is_plane, plane_n, 
                 normal[a] = n[a]
                 closest[a] = c[a] - sd * n[a]
         else:
-            sd = geo_sd[j]
-            normal[:] = geo_normal[j]
-            closest[:] = geo_closest[j]
+            sd = query_point(c, surf_kind[i], surf_pose[i], surf_shape[i], surf_bumps[i], surf_n_bumps[i],
+                             surf_features[i], surf_n_features[i], closest, normal, work)
         fn, p = contact_row(k_e[j], b_c[i], mu[i], v_eps[i], radius_m, closest, normal, sd, c, v,
                             xipos[i, tool_body], gear[i, act], bias[i, act], xfrc[i, tool_body], f_t[i])
         f_n[i], pen[i], k_e_now[i] = fn, p, k_e[j]
@@ -219,11 +227,12 @@ def contact_rows(rows, k_e, geo_closest, geo_normal, geo_sd, is_plane, plane_n, 
 def sensor_obs_rows(rows, k, sensordata, force_adr, torque_adr, ideal, s_bias, noise, s_alpha, s_res, s_state,
                     s_started, torque_arm_m, site_xmat, site_xpos, wrist, tip, xipos, tool_body, root, cvel,
                     subtree_com, compensate, weight_n, ring, delay, tables, last_action, period_s, duration,
-                    wrench_true, wrench_obs, obs):
+                    wrench_true, wrench_obs, obs, obs_low, obs_high):
     """The wrist reading and the observation of rows ``rows`` at step k (see the module docstring): MuJoCo's
     force and torque (what the arm applies to the tool) negated, the sensor model per axis in the sensor
     frame (``noise`` (n, 6) standard normal draws), rotated to the world, the weight's wrench subtracted if
-    ``compensate``, delayed by ``delay`` steps through ``ring``; then the observation row."""
+    ``compensate``, delayed by ``delay`` steps through ``ring``; then the observation row, clipped to
+    [obs_low, obs_high] after its rounding to float32 (a NaN stays NaN, as with np.clip)."""
     raw, meas, v = np.empty(6), np.empty(6), np.empty(3)
     slots = ring.shape[1]
     for j in range(rows.shape[0]):
@@ -279,6 +288,11 @@ def sensor_obs_rows(rows, k, sensordata, force_adr, torque_adr, ideal, s_bias, n
             o[12 + a] = t[a]
         o[21] = t[16]
         o[25] = min(1.0, k[j] * period_s / duration[i])
+        for m in range(o.shape[0]):
+            if o[m] < obs_low[m]:
+                o[m] = obs_low[m]
+            elif o[m] > obs_high[m]:
+                o[m] = obs_high[m]
 
 
 REASONS = (None, "diverged", "safety_limit", "contact_lost", "joint_limit")
@@ -335,6 +349,30 @@ def end_rows(rows, k, a, a_raw, diverged, tables, f_n, obs, safety, had_contact,
         for m in range(3):
             last_action[i, m] = a[j, m]
             obs[i, 22 + m] = a[j, m]
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def clip_unit(a_raw):
+    """The actions clipped to [-1, 1] (a new array of a_raw's dtype; a_raw is checked finite)."""
+    a = np.empty_like(a_raw)
+    for j in range(a_raw.shape[0]):
+        for c in range(a_raw.shape[1]):
+            a[j, c] = min(max(a_raw[j, c], -1.0), 1.0)
+    return a
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def info_rows(rows, k, tables, depth, x_dc, f_t, period_s, t_s, f_d, f_mag, x_d, x_c):
+    """The info values read off the tables at each row's step: t, f_d, |friction|, x_d and x_c = x_d - x_dc."""
+    for j in range(rows.shape[0]):
+        i = rows[j]
+        t = tables[i, k[i]]
+        t_s[j] = k[i] * period_s
+        f_d[j] = t[16]
+        f_mag[j] = math.sqrt(f_t[i, 0] * f_t[i, 0] + f_t[i, 1] * f_t[i, 1] + f_t[i, 2] * f_t[i, 2])
+        for c in range(3):
+            x_d[j, c] = t[c] - depth[i] * t[6 + c]
+            x_c[j, c] = x_d[j, c] - x_dc[i, c]
 
 
 def _check_options(options, allowed: list[str]) -> dict:
@@ -418,7 +456,7 @@ class SurfaceTask:
         self._tables_len = 0
         self._alloc_tables(2)
         self._ring = z((n, 1, 6))
-        self._geo = (z((n, 3)), z((n, 3)), z(n))  # the curved rows' surface answers, refilled each sample
+        self.surface_table = SurfaceTable(n)  # each row's true surface as parameters, for the compiled query
         self._noise = z((n, 6))
 
     # ------------------------------------------------------------------ scenarios
@@ -485,12 +523,13 @@ class SurfaceTask:
         tab[:K + 1, 0:3], tab[:K + 1, 3:6], tab[:K + 1, 6:9] = path.point_m, path.tangent, path.normal
         tab[:K + 1, 9:12] = path.tangent * path.speed_m_s[:, None]
         tab[:K + 1, 12:16] = orientation_quat(path.normal)
-        t = np.arange(K + 1) * T
-        tab[:K + 1, 16] = [sc.force(float(x)) for x in t]
-        tab[:K + 1, 17] = [sc.stiffness(float(x)) for x in t]
+        t = (np.arange(K + 1) * T).tolist()  # Python floats: the schedules are scalar functions
+        tab[:K + 1, 16] = [sc.force(x) for x in t]
+        tab[:K + 1, 17] = [sc.stiffness(x) for x in t]
         tab[K + 1:] = tab[K]  # the row's last values hold past its end (rows of other lengths step on)
         self.k[i], self.n_steps[i] = 0, K
         self.is_plane[i] = isinstance(sc.true, Plane)
+        self.surface_table.set_row(i, sc.true)
         if self.is_plane[i]:
             self.plane_n[i] = sc.true.pose.normal
             self.plane_c[i] = sc.true.pose.position_m
@@ -525,17 +564,11 @@ class SurfaceTask:
 
     def _contact(self, ids, k_e) -> None:
         """Refresh the spring's tangent plane and the friction at the current state of rows ``ids``; a row
-        whose true surface is not a plane is queried here (its own surface, one point)."""
+        whose true surface is not a plane queries it (its own surface, one point) inside the kernel."""
         ph = self.physics
-        curved = np.flatnonzero(~self.is_plane[ids]) if not self.is_plane.all() else ()
-        n = len(ids)
-        geo_c, geo_n, geo_sd = self._geo
-        if geo_sd.shape[0] < n:
-            self._geo = geo_c, geo_n, geo_sd = np.zeros((n, 3)), np.zeros((n, 3)), np.zeros(n)
-        for j in curved:
-            q = self.true[ids[j]].query(ph.site_xpos[ids[j], self.center][None, :])
-            geo_c[j], geo_n[j], geo_sd[j] = q.closest_m[0], q.normal[0], q.signed_distance_m[0]
-        contact_rows(ids, k_e, geo_c, geo_n, geo_sd, self.is_plane, self.plane_n, self.plane_c, self.b_c, self.mu,
+        st = self.surface_table
+        contact_rows(ids, k_e, st.kind, st.pose, st.shape, st.bumps, st.n_bumps, st.features, st.n_features,
+                     self.is_plane, self.plane_n, self.plane_c, self.b_c, self.mu,
                      self.v_eps, TOOL_RADIUS_M, self.center, self.tool_body, self.root, ph.site_xpos, ph.cvel,
                      ph.subtree_com, self.xipos, ph._gear, ph._bias, self.act, self.xfrc, self.f_n, self.f_t, self.p,
                      self.k_e_now, self.n_true, self.c0)
@@ -548,7 +581,7 @@ class SurfaceTask:
         noise = self._noise
         if noise.shape[0] < len(ids):
             noise = self._noise = np.zeros((len(ids), 6))
-        if self.sens_noise.any():
+        if np.count_nonzero(self.sens_noise):  # (count_nonzero: less call overhead than any() on small arrays)
             noise[:len(ids)] = 0.0
             for j in np.flatnonzero(self.sens_noise[ids] > 0.0):  # one draw of 6 per noisy row, from its generator
                 i = ids[j]
@@ -558,15 +591,14 @@ class SurfaceTask:
                         ph.site_xmat, ph.site_xpos, self.wrist, self.tip, self.xipos, self.tool_body, self.root,
                         ph.cvel, ph.subtree_com, self.gravity_compensation, self.tool_mass_kg * GRAVITY_M_S2,
                         self._ring, self.delay, self.tables, self.last_action, self.period_s, self.duration,
-                        self.wrench_true, self.wrench_obs, self.obs)
-        self.obs[ids] = np.clip(self.obs[ids], OBS_LOW, OBS_HIGH)
+                        self.wrench_true, self.wrench_obs, self.obs, OBS_LOW, OBS_HIGH)
 
     # ------------------------------------------------------------------ the step
     def step_rows(self, ids: np.ndarray, a_raw: np.ndarray) -> dict:
         """One control step of rows ``ids`` (sorted) with actions a_raw (n, 3) (checked, unclipped). Returns the
         step's per-row outputs as arrays."""
         ph = self.physics
-        a = np.clip(a_raw, -1.0, 1.0)
+        a = clip_unit(a_raw)
         k = self.k[ids].copy()
         self._command(ids, k, a)
         S = self.substeps
@@ -585,7 +617,7 @@ class SurfaceTask:
         diverged = np.empty(n, bool)
         speed_time_check(ids, k, ph.qvel, ph.time, self.period_s, 0.25 / self.physics_hz, MAX_JOINT_SPEED_RAD_S**2,
                          diverged)
-        ok = ids[~diverged] if diverged.any() else ids
+        ok = ids[~diverged] if np.count_nonzero(diverged) else ids
         if len(ok):
             self._sample(ok)
         out = np.zeros((6, n))  # reward, reward_force, reward_smooth, reward_terminal, terminated, truncated
@@ -596,7 +628,7 @@ class SurfaceTask:
                  self.termination_penalty, self.period_s, out, code, clipped)
         term = code > 0
         reason = np.full(n, None, dtype=object)
-        if term.any():
+        if np.count_nonzero(term):
             reason[term] = np.asarray(REASONS, dtype=object)[code[term]]
         return {"reward": out[0], "terminated": term, "truncated": out[5] > 0, "reward_force": out[1],
                 "reward_smooth": out[2], "reward_terminal": out[3], "action_clipped": clipped,
@@ -604,17 +636,17 @@ class SurfaceTask:
 
     def info_arrays(self, ids) -> dict:
         """The rows' info values (new arrays over ``ids``, an index array or a slice)."""
-        k = self.k[ids]
-        tab = self.tables[self._all[ids], k]
-        x_d = tab[:, 0:3] - self.depth[ids, None] * tab[:, 6:9]
-        return {"t_s": k * self.period_s, "f_n_true_n": self.f_n[ids].copy(), "f_d_n": tab[:, 16].copy(),
-                "friction_n": self.f_t[ids].copy(),
-                "friction_magnitude_n": np.sqrt(np.sum(self.f_t[ids] ** 2, axis=1)),
-                "penetration_m": self.p[ids].copy(), "k_e_n_per_m": self.k_e_now[ids].copy(),
-                "mu": self.mu[ids].copy(), "normal_true": self.n_true[ids].copy(),
-                "closest_true_m": self.c0[ids].copy(), "wrench_true": self.wrench_true[ids].copy(),
-                "x_d_m": x_d, "x_dc_m": self.x_dc[ids].copy(), "x_c_m": x_d - self.x_dc[ids],
-                "x_d_depth_m": self.depth[ids].copy()}
+        rows = self._all[ids]
+        n = len(rows)
+        t_s, f_d, f_mag = np.empty(n), np.empty(n), np.empty(n)
+        x_d, x_c = np.empty((n, 3)), np.empty((n, 3))
+        info_rows(rows, self.k, self.tables, self.depth, self.x_dc, self.f_t, self.period_s, t_s, f_d, f_mag, x_d, x_c)
+        return {"t_s": t_s, "f_n_true_n": self.f_n[ids].copy(), "f_d_n": f_d, "friction_n": self.f_t[ids].copy(),
+                "friction_magnitude_n": f_mag, "penetration_m": self.p[ids].copy(),
+                "k_e_n_per_m": self.k_e_now[ids].copy(), "mu": self.mu[ids].copy(),
+                "normal_true": self.n_true[ids].copy(), "closest_true_m": self.c0[ids].copy(),
+                "wrench_true": self.wrench_true[ids].copy(), "x_d_m": x_d, "x_dc_m": self.x_dc[ids].copy(),
+                "x_c_m": x_c, "x_d_depth_m": self.depth[ids].copy()}
 
 
 _ENV_ARGS = ("scenario", "x_dc_scale_m", "smooth_weight", "termination_penalty", "gravity_compensation",

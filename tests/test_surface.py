@@ -690,3 +690,123 @@ def test_render_geoms_compile_and_ray_casts_hit_the_surface(cfg, atol):
         hit = start - distance * frame.ez
         assert geom[0] >= 0
         assert abs(s.signed_distance_m(hit)[0]) < atol
+
+
+# ---------------------------------------------------------------------------------------------- the compiled path
+#: the stated agreement of fti_env.surfaces.compiled with the numpy reference (closest point and signed
+#: distance in m, normal unit-free)
+COMPILED_TOLERANCE = 1e-12
+FEATURE_KINKS = [  # a featured plane (identity pose: the feature coordinate s is the query's x exactly) and its kinks
+    ({"kind": "burr", "height_m": 0.005, "center_m": 0.02, "half_width_m": 0.05}, [-0.03, 0.02, 0.07]),
+    ({"kind": "indent", "depth_m": 0.01, "center_m": -0.01, "half_width_m": 0.04}, [-0.05, -0.01, 0.03]),
+    ({"kind": "step", "height_m": 0.003, "position_m": 0.01, "ramp_slope": 0.5}, [0.01, 0.016]),
+    ({"kind": "texture", "amplitude_m": 0.0005, "wavelength_m": 0.03, "phase_rad": 0.4}, [0.0]),
+]
+
+
+def _compiled(surface, points):
+    from fti_env.surfaces.compiled import SurfaceTable
+
+    table = SurfaceTable(1)
+    table.set_row(0, surface)
+    return table.query(points, np.zeros(len(points), np.int64))
+
+
+def _worst_points(cfg, rng):
+    """Local points through each kind's hard places: the medial axis (on it, and 1e-15 .. 1e-9 radius off
+    it, across the on-axis threshold), the freeform's sharpest bump at 0.999 of its focal distance above and
+    below, and the features' kinks (on them and 1e-9 m to either side, at several heights)."""
+    pts = [rng.uniform(-0.2, 0.2, (2000, 3))]
+    s, r = sigma(cfg), cfg.get("radius_m", 0.0)
+    offsets = np.array([0.0, 1e-15, 1e-13, 0.999e-12, 1e-12, 1.001e-12, 1e-11, 1e-9])
+    if cfg["kind"] in ("cylinder", "sphere"):
+        d = rng.normal(size=(len(offsets) * 20, 3))
+        if cfg["kind"] == "cylinder":
+            d[:, 1] = 0.0
+        d /= np.linalg.norm(d, axis=1)[:, None]
+        p = np.repeat(offsets, 20)[:, None] * r * d + [0.0, 0.0, -s * r]
+        if cfg["kind"] == "cylinder":
+            p[:, 1] = rng.uniform(-0.2, 0.2, len(p))
+        pts.append(p)
+    if cfg["kind"] == "freeform":
+        bumps = [(b["x_m"], b["y_m"], b["height_m"], b["width_m"]) for b in cfg["bumps"]]
+        focal = 1.0 / sum(abs(a) / (w * w) for _, _, a, w in bumps)
+        sharpest = max(bumps, key=lambda b: abs(b[2]) / b[3] ** 2)
+        xy = np.vstack([np.array([sharpest[:2]] * 2), rng.uniform(-0.2, 0.2, (1000, 2))])
+        up = np.concatenate([[0.999 * focal, -0.999 * focal], rng.uniform(-0.999, 0.999, 1000) * focal])
+        pts.append(np.column_stack([xy, height(bumps, xy[:, 0], xy[:, 1]) + up]))
+    return np.vstack(pts)
+
+
+@pytest.mark.parametrize("cfg", ANALYTIC + [FREEFORM] + FEATURED, ids=lambda c: f"{c['kind']}-{c.get('side', '')}-"
+                         f"{len(c.get('features', []))}")
+def test_compiled_query_agrees_with_the_reference(cfg):
+    """fti_env.surfaces.compiled against the numpy reference within COMPILED_TOLERANCE on a dense sweep with
+    random poses through the worst points (:func:`_worst_points`)."""
+    rng = np.random.default_rng(21)
+    worst = 0.0
+    for _ in range(3):
+        rotvec, position = random_pose(rng)
+        frame = Frame(rotvec, position)
+        surface = surface_from_config(with_pose(cfg, rotvec, position))
+        pts = frame.world(_worst_points(cfg, rng))
+        ref = surface.query(pts)
+        closest, normal, sd = _compiled(surface, pts)
+        worst = max(worst, np.max(np.abs(closest - ref.closest_m)), np.max(np.abs(normal - ref.normal)),
+                    np.max(np.abs(sd - ref.signed_distance_m)))
+    assert worst <= COMPILED_TOLERANCE, worst
+
+
+def test_compiled_query_agrees_at_the_curvature_bound_and_at_feature_kinks():
+    """The freeform at its curvature or slope bound (with and without a texture), and every feature's kinks
+    on a plane and on each curved kind, within COMPILED_TOLERANCE of the reference."""
+    rng = np.random.default_rng(22)
+    worst = 0.0
+    cases = [_freeform_at_bounds(rng, n) for n in (4, 6, 12)]
+    cases.append({**_freeform_at_bounds(rng, 6), "features": [{"kind": "texture", "amplitude_m": 0.0002,
+                                                                "wavelength_m": 0.05}]})
+    for cfg in cases:
+        surface = surface_from_config(cfg)
+        pts = _worst_points(cfg, rng)
+        ref = surface.query(pts)
+        closest, normal, sd = _compiled(surface, pts)
+        worst = max(worst, np.max(np.abs(closest - ref.closest_m)), np.max(np.abs(normal - ref.normal)),
+                    np.max(np.abs(sd - ref.signed_distance_m)))
+    heights = np.array([-0.004, 0.0, 0.001, 0.01])
+    for feature, kinks in FEATURE_KINKS:
+        x = np.concatenate([np.array(kinks)[:, None] + [-1e-9, 0.0, 1e-9]]).ravel()
+        x = np.concatenate([x, np.linspace(-0.1, 0.1, 2001)])
+        local = np.array([[xi, yi, zi] for xi in x for yi in (0.0, 0.03) for zi in heights])
+        for base in ({"kind": "plane"}, {"kind": "cylinder", "radius_m": 0.3}, {"kind": "sphere", "radius_m": 0.4,
+                                                                              "side": "bowl"}):
+            surface = surface_from_config({**base, "features": [feature]})
+            ref = surface.query(local)
+            closest, normal, sd = _compiled(surface, local)
+            worst = max(worst, np.max(np.abs(closest - ref.closest_m)), np.max(np.abs(normal - ref.normal)),
+                        np.max(np.abs(sd - ref.signed_distance_m)))
+    assert worst <= COMPILED_TOLERANCE, worst
+
+
+def test_compiled_rows_never_depend_on_the_batch():
+    """One table of rows of every kind, queried all at once, in reverse order and one row alone: the same bits."""
+    from fti_env.surfaces.compiled import SurfaceTable
+
+    rng = np.random.default_rng(23)
+    cfgs = ANALYTIC + [FREEFORM] + FEATURED
+    table = SurfaceTable(len(cfgs))
+    surfaces = []
+    for i, cfg in enumerate(cfgs):
+        surfaces.append(surface_from_config(with_pose(cfg, *random_pose(rng))))
+        table.set_row(i, surfaces[-1])
+    rows = np.repeat(np.arange(len(cfgs)), 50)
+    pts = np.vstack([s.pose.to_world(rng.uniform(-0.15, 0.15, (50, 3))) for s in surfaces])
+    whole = table.query(pts, rows)
+    back = table.query(pts[::-1], rows[::-1])
+    for a, b in zip(whole, back):
+        assert np.array_equal(a, b[::-1])
+    for j in (0, 77, 333, len(rows) - 1):
+        alone = table.query(pts[j:j + 1], rows[j:j + 1])
+        assert all(np.array_equal(a[j], b[0]) for a, b in zip(whole, alone))
+        single = SurfaceTable(1)
+        single.set_row(0, surfaces[rows[j]])
+        assert all(np.array_equal(a[j], b[0]) for a, b in zip(whole, single.query(pts[j:j + 1])))

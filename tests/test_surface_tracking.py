@@ -271,3 +271,21 @@ def test_the_test_family_is_wider_than_the_train_family_on_every_axis():
 def test_infeasible_scenarios_are_refused_naming_field_value_and_bound(over, message):
     with pytest.raises(ConfigError, match=message):
         SurfaceScenario.from_config(plane_case(**over))
+
+
+def test_the_contact_uses_each_rows_true_surface_within_the_compiled_tolerance():
+    """The contact kernel's compiled query (fti_env.surfaces.compiled) against the numpy reference query of
+    each row's own true surface at the tool sphere's centre, on rows of every kind, after some steps."""
+    n = 12
+    vec = SurfaceTrackingVectorEnv(n, scenario="surface/train")
+    vec.reset(seed=3)
+    task = vec.task
+    kinds = set()
+    for _ in range(30):
+        _, _, _, _, info = vec.step(np.zeros((n, 3), np.float32))
+        for i in range(n):
+            q = task.true[i].query(task.physics.site_xpos[i, task.center])
+            assert np.max(np.abs(info["closest_true_m"][i] - q.closest_m[0])) < 1e-12
+            assert np.max(np.abs(info["normal_true"][i] - q.normal[0])) < 1e-12
+            kinds.add(task.true[i].kind)
+    assert kinds == {"plane", "cylinder", "sphere", "freeform"}

@@ -67,6 +67,9 @@ is then still a stationary point of the distance: on the surface, with the norma
 query minus the closest point (residual < 1e-12 m).
 
 The nominal and the true surface: :mod:`fti_env.surfaces.uncertainty`. Drawing: :mod:`fti_env.surfaces.render`.
+A compiled second path for one point per row on rows of different surfaces (closest point, normal, signed
+distance; what the task's contact queries every control step), within a stated, tested 1e-12 of this
+reference: :mod:`fti_env.surfaces.compiled`.
 """
 
 from __future__ import annotations
