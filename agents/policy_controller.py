@@ -4,10 +4,18 @@
 
 - ``ppo`` or ``sac``: the shipped ``agents/pretrained/<algo>/`` (``model.zip``,
   ``vecnormalize.pkl``, ``config.yml``);
+- ``<method>/seed<k>``: one shipped training run, ``agents/trained/<method>/seed<k>/``
+  (:func:`trained_methods` lists the methods; ``fti eval --methods <method>`` runs all its seeds);
 - a run directory of ``fti train`` (``model.zip``, ``vecnormalize.pkl``, ``config.yml``),
   or a policy ``.zip`` with those files beside it;
 - an RL Zoo log directory (``logs/<algo>/<env>_<n>/``: ``<env>.zip`` and
   ``<env>/{config.yml, args.yml, vecnormalize.pkl}``), final model.
+
+Shipped names come first, as installed with the package (a wheel carries them): a folder of
+the same name in the working directory is given as a path, ``./ppo``.
+
+Loading a model needs the ``rl`` extra (torch, stable-baselines3: :mod:`agents.extras`); nothing
+here imports them before a model is loaded.
 
 A model trained with VecNormalize needs its statistics (about 5 points lost without
 them): where they are missing the load is refused unless ``normalize=False``
@@ -178,9 +186,26 @@ def _zoo_dir(folder: Path) -> tuple[Path, Path, dict] | None:
     return None
 
 
+def trained_methods() -> list[str]:
+    """The names of the shipped trained methods: each folder of :data:`TRAINED_DIR` with a ``seed<k>/model.zip``."""
+    if not TRAINED_DIR.is_dir():
+        return []
+    return sorted(p.name for p in TRAINED_DIR.iterdir() if p.is_dir() and any(p.glob("seed*/model.zip")))
+
+
+def shipped_policy(spec: str) -> Path | None:
+    """The shipped run a name stands for: ``ppo``/``sac`` (pretrained) or ``<method>/seed<k>`` (trained); else None."""
+    if spec in ALGOS:
+        return PRETRAINED_DIR / spec
+    method, _, run = spec.partition("/")
+    if method in trained_methods() and run.startswith("seed") and run[4:].isdigit():
+        return TRAINED_DIR / method / run
+    return None
+
+
 def policy_files(spec: str) -> tuple[Path, Path, dict | None]:
-    """(model, vecnormalize path, run record or None) for a pretrained name, a run or Zoo directory, or a .zip."""
-    path = PRETRAINED_DIR / spec if spec in ALGOS else Path(spec)
+    """(model, vecnormalize path, run record or None) for a shipped name, a run or Zoo directory, or a .zip."""
+    path = shipped_policy(spec) or Path(spec)
     if path.is_dir():
         zoo = _zoo_dir(path)
         if zoo is not None:
@@ -198,12 +223,14 @@ def policy_files(spec: str) -> tuple[Path, Path, dict | None]:
 
 
 def method_runs(folder: str | Path) -> list[Path]:
-    """The training runs of a method's folder: its ``seed<k>/`` run directories (as ``fti train`` writes them,
-    ``runs/<algo>/seed<k>``; ``agents/trained/<method>/seed<k>``), by k; at least two, each with its model."""
-    path = Path(folder)
+    """The training runs of a method: a shipped method's name (:func:`trained_methods`: its runs in
+    ``agents/trained/<method>/``) or a folder of ``seed<k>/`` run directories (as ``fti train`` writes them,
+    ``runs/<algo>/seed<k>``), by k; at least two, each with its model."""
+    shipped = trained_methods()
+    path = TRAINED_DIR / str(folder) if str(folder) in shipped else Path(folder)
     if not path.is_dir():
-        raise ConfigError(f"--methods: {str(folder)!r} is not a folder; give a method's folder of training runs "
-                          "seed<k>/ (e.g. agents/trained/gain_v1)")
+        raise ConfigError(f"--methods: {str(folder)!r} is neither a shipped method ({', '.join(shipped)}) nor a "
+                          "folder; give a method's name or its folder of training runs seed<k>/")
     runs = sorted((p for p in path.iterdir() if p.is_dir() and p.name.startswith("seed") and p.name[4:].isdigit()),
                   key=lambda p: int(p.name[4:]))
     if len(runs) < 2:
@@ -220,12 +247,15 @@ def load_policy_controller(spec: str, normalize: bool = True) -> PolicyControlle
 
     ``normalize=False`` runs a model without VecNormalize statistics (refused otherwise when they are missing).
     """
+    from agents.extras import require_rl
+
+    require_rl(f"policy:{spec}")
     from stable_baselines3 import PPO, SAC
 
     model_path, norm_path, record = policy_files(spec)
     if not model_path.is_file():
-        raise ConfigError(f"policy: {str(model_path)!r} does not exist; give 'ppo', 'sac', a run or RL Zoo "
-                          "log directory, or a policy .zip")
+        raise ConfigError(f"policy: {str(model_path)!r} does not exist; give 'ppo', 'sac', a shipped run "
+                          "'<method>/seed<k>', a run or RL Zoo log directory, or a policy .zip")
     record = record or {}
     algo = str(record.get("algo", "ppo")).lower()
     if algo not in ALGOS:
