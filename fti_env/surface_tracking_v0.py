@@ -227,19 +227,31 @@ def contact_rows(rows, k_e, surf_kind, surf_pose, surf_shape, surf_bumps, surf_n
 def sensor_obs_rows(rows, k, sensordata, force_adr, torque_adr, ideal, s_bias, noise, s_alpha, s_res, s_state,
                     s_started, torque_arm_m, site_xmat, site_xpos, wrist, tip, xipos, tool_body, root, cvel,
                     subtree_com, compensate, weight_n, ring, delay, tables, last_action, period_s, duration,
-                    wrench_true, wrench_obs, obs, obs_low, obs_high):
+                    wrench_true, wrench_obs, obs, obs_low, obs_high, f_n, n_true, center):
     """The wrist reading and the observation of rows ``rows`` at step k (see the module docstring): MuJoCo's
     force and torque (what the arm applies to the tool) negated, the sensor model per axis in the sensor
     frame (``noise`` (n, 6) standard normal draws), rotated to the world, the weight's wrench subtracted if
     ``compensate``, delayed by ``delay`` steps through ``ring``; then the observation row, clipped to
-    [obs_low, obs_high] after its rounding to float32 (a NaN stays NaN, as with np.clip)."""
+    [obs_low, obs_high] after its rounding to float32 (a NaN stays NaN, as with np.clip).
+
+    The spring is an actuator on the tool's centre site: MuJoCo applies it as a joint-space force, which its
+    force and torque sensors (body interaction forces from the recursive Newton-Euler pass) do not see. Its
+    wrench on the tool, ``f_n`` along the true normal ``n_true`` at the site ``center`` (the row's values at
+    this control instant), is added to the reading here, in the sensor frame, before the sensor model. The
+    friction is applied as ``xfrc_applied``, which the sensors do see."""
     raw, meas, v = np.empty(6), np.empty(6), np.empty(3)
     slots = ring.shape[1]
     for j in range(rows.shape[0]):
         i = rows[j]
-        for a in range(3):
-            raw[a] = -sensordata[i, force_adr + a]
-            raw[3 + a] = -sensordata[i, torque_adr + a]
+        R = site_xmat[i, wrist]
+        fs0, fs1, fs2 = f_n[i] * n_true[i, 0], f_n[i] * n_true[i, 1], f_n[i] * n_true[i, 2]
+        r0 = site_xpos[i, center, 0] - site_xpos[i, wrist, 0]
+        r1 = site_xpos[i, center, 1] - site_xpos[i, wrist, 1]
+        r2 = site_xpos[i, center, 2] - site_xpos[i, wrist, 2]
+        ts0, ts1, ts2 = r1 * fs2 - r2 * fs1, r2 * fs0 - r0 * fs2, r0 * fs1 - r1 * fs0
+        for a in range(3):  # the spring's world wrench in the sensor frame: R^T (R maps sensor to world)
+            raw[a] = -sensordata[i, force_adr + a] + R[a] * fs0 + R[3 + a] * fs1 + R[6 + a] * fs2
+            raw[3 + a] = -sensordata[i, torque_adr + a] + R[a] * ts0 + R[3 + a] * ts1 + R[6 + a] * ts2
         meas[:] = raw
         if not ideal[i]:
             for a in range(6):
@@ -250,7 +262,6 @@ def sensor_obs_rows(rows, k, sensordata, force_adr, torque_adr, ideal, s_bias, n
                 res = s_res[i] * scale
                 meas[a] = res * np.round(y / res) if res > 0.0 else y
             s_started[i] = True
-        R = site_xmat[i, wrist]
         # the weight's wrench at the wrist: force (0, 0, -m g), torque (com - wrist) x force
         ax, ay = xipos[i, tool_body, 0] - site_xpos[i, wrist, 0], xipos[i, tool_body, 1] - site_xpos[i, wrist, 1]
         gw = -weight_n if compensate else 0.0
@@ -591,7 +602,8 @@ class SurfaceTask:
                         ph.site_xmat, ph.site_xpos, self.wrist, self.tip, self.xipos, self.tool_body, self.root,
                         ph.cvel, ph.subtree_com, self.gravity_compensation, self.tool_mass_kg * GRAVITY_M_S2,
                         self._ring, self.delay, self.tables, self.last_action, self.period_s, self.duration,
-                        self.wrench_true, self.wrench_obs, self.obs, OBS_LOW, OBS_HIGH)
+                        self.wrench_true, self.wrench_obs, self.obs, OBS_LOW, OBS_HIGH, self.f_n, self.n_true,
+                        self.center)
 
     # ------------------------------------------------------------------ the step
     def step_rows(self, ids: np.ndarray, a_raw: np.ndarray) -> dict:
