@@ -7,12 +7,12 @@ export MUJOCO_GL ?= egl
 
 .PHONY: demo test test-slow check-wheel bench leaderboard tune paper stability inner-loop pretrained clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml constraints.txt
 	python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	# the CPU wheel first, so no dependency pulls a multi-GB CUDA build of torch
 	$(PY) -m pip install -q torch==2.13.0
-	$(PY) -m pip install -q -e ".[test,zoo,ray,rl]"
+	$(PY) -m pip install -q -c constraints.txt -e ".[test,zoo,ray,rl]"
 	touch $(STAMP)
 
 demo: $(STAMP)      ## the main job: paper suite, figures and a video in runs/demo/
@@ -37,7 +37,7 @@ check-wheel: $(STAMP) ## build the wheel, install it in a fresh venv, run every 
 	rm -rf $(WHEEL_DIR) && mkdir -p $(WHEEL_DIR)/outside
 	$(PY) -m build --outdir $(WHEEL_DIR)/dist . >/dev/null
 	python3 -m venv $(WHEEL_DIR)/venv
-	$(WHEEL_DIR)/venv/bin/pip install -q $(WHEEL_DIR)/dist/*.whl
+	$(WHEEL_DIR)/venv/bin/pip install -q -c constraints.txt $(WHEEL_DIR)/dist/*.whl
 	sleep 1 && touch $(WHEEL_DIR)/installed.stamp
 	cd $(WHEEL_DIR)/outside && $(WHEEL_PY) -c "import gymnasium as gym, fti, fti_env, baselines; [gym.make(i) for i in gym.registry if i.startswith('FTI/')]; $(NO_RL); print('wheel, no extra: every env id, no torch')"
 	cd $(WHEEL_DIR)/outside && $(WHEEL_FTI) eval lee_buss:tuned --suite paper --quiet --out results/lee_buss.json >/dev/null
@@ -45,7 +45,7 @@ check-wheel: $(STAMP) ## build the wheel, install it in a fresh venv, run every 
 	  && test "$$(cat policy.err)" = 'fti eval: error: --policy needs the rl extra: pip install "fti[rl]"'
 	# the CPU wheel of torch first, so no extra pulls a multi-GB CUDA build
 	$(WHEEL_DIR)/venv/bin/pip install -q torch==2.13.0
-	$(WHEEL_DIR)/venv/bin/pip install -q "$$(ls $(WHEEL_DIR)/dist/*.whl)[all]"
+	$(WHEEL_DIR)/venv/bin/pip install -q -c constraints.txt "$$(ls $(WHEEL_DIR)/dist/*.whl)[all]"
 	cd $(WHEEL_DIR)/outside && $(WHEEL_PY) -c "import fti; $(NO_RL); print('wheel, every extra: import fti imports no torch')"
 	cd $(WHEEL_DIR)/outside && $(WHEEL_FTI) eval --policy ppo --suite paper --quiet --out results/ppo.json >/dev/null
 	$(WHEEL_PY) .ci/readme_commands.py README.md --bin $(WHEEL_DIR)/venv/bin --cwd $(WHEEL_DIR)/outside
@@ -72,6 +72,7 @@ leaderboard: $(STAMP) ## every baseline and pretrained policy on paper, dev and 
 	# and every accepted submission, submissions/<name>/ (docs/submitting.md); none: the same command without them
 	$(FTI) leaderboard $(RESULTS)/paper $(RESULTS)/dev $(RESULTS)/test $(wildcard submissions/*/) --out LEADERBOARD.md
 	$(FTI) leaderboard $(RESULTS)/paper $(RESULTS)/dev $(RESULTS)/test $(wildcard submissions/*/) --format html --out LEADERBOARD.html
+	$(PY) docs/generated_tables.py  # the README and docs copies of its tables
 
 tune: $(STAMP)      ## re-run the gain search of every tunable baseline (replaces the shipped configs/tuned/)
 	$(FTI) tune lee_buss admittance_pi seraji_colbaugh jung_hsia_bonitz duan_variable_damping --out-dir configs/tuned --force

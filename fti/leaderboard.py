@@ -237,6 +237,20 @@ def write_profiles(results: list[dict], out: str | Path) -> dict[str, str]:
     return written
 
 
+def provenance_line(results: list[dict]) -> str:
+    """Where the rows were made: each recorded library version (several values where the rows disagree) and
+    each CPU model recorded, so a reader can tell whether a fresh machine should reproduce them."""
+    versions: dict[str, set] = defaultdict(set)
+    cpus = set()
+    for r in results:
+        for pkg, v in (r.get("versions") or {}).items():
+            versions[pkg].add(str(v))
+        cpu = (r.get("machine") or {}).get("cpu_model")
+        cpus.add(cpu if cpu else "not recorded")
+    libs = ", ".join(f"{pkg} {' / '.join(sorted(vs))}" for pkg, vs in versions.items())
+    return f"Made with {libs or 'versions not recorded'}; CPU: {' / '.join(sorted(cpus))}."
+
+
 def render(results: list[dict], figures: dict[str, str] | None = None) -> str:
     """The Markdown of every suite: heading, table, minimum detectable difference and (``figures``: {suite:
     file name}, from :func:`write_profiles`) its performance-profile figure."""
@@ -253,6 +267,7 @@ def render(results: list[dict], figures: dict[str, str] | None = None) -> str:
         vs = versus_best_classical(rs)
         out.append(markdown_table(rs, vs) + "\n")
         out.append(mdd_line(rs, vs) + "\n")
+        out.append(provenance_line(rs) + "\n")
         if suite in figures:
             out.append(f"![performance profile of suite {suite}]({figures[suite]})\n")
     return "\n".join(out)
