@@ -131,23 +131,30 @@ class DecisionVectorEnv(VectorEnv, EzPickle):
         self._autoreset[mask] = False
         return info
 
-    def step(self, actions):
+    def _start_step(self, actions) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray]:
+        """Every step()'s opening: the action check, the autoreset of the sub-envs that ended last step and the
+        decision of the others; returns (the info so far, resetting, live, stepped: live's indices)."""
         if not self._started:
             raise RuntimeError("step() called before reset(); call reset() first")
         n = self.num_envs
         a = check_action_array("actions", actions, (n, *self.single_action_space.shape))
-        sched = self.schedule
         resetting = self._autoreset.copy()
-        terminated = np.zeros(n, bool)
-        truncated = np.zeros(n, bool)
-        track, safety, contact, count = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n, np.int64)
         final: dict[str, np.ndarray] = {}
         if resetting.any():
             final.update(self._reset(resetting, [None] * n))
         live = ~resetting
         stepped = np.flatnonzero(live)
         if len(stepped):
-            sched.decide(stepped, a[stepped])
+            self.schedule.decide(stepped, a[stepped])
+        return final, resetting, live, stepped
+
+    def step(self, actions):
+        final, resetting, live, stepped = self._start_step(actions)
+        n = self.num_envs
+        sched = self.schedule
+        terminated = np.zeros(n, bool)
+        truncated = np.zeros(n, bool)
+        track, safety, contact, count = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n, np.int64)
         plant_actions = np.zeros((n, 1), np.float32)
         obs = self._obs
         ids = stepped
@@ -348,21 +355,11 @@ class ResidualV1VectorEnv(DecisionVectorEnv):
     def step(self, actions):
         from agents.residual_v1 import FLOOR_NRMSE
 
-        if not self._started:
-            raise RuntimeError("step() called before reset(); call reset() first")
+        final, resetting, live, stepped = self._start_step(actions)
         n = self.num_envs
-        a = check_action_array("actions", actions, (n, *self.single_action_space.shape))
         sched = self.schedule
-        resetting = self._autoreset.copy()
         failed = np.zeros(n, bool)  # terminated by the plant (safety limit, divergence, ...)
         ended = np.zeros(n, bool)  # the RL episode's end: the plant's end or the reward's horizon
-        final: dict[str, np.ndarray] = {}
-        if resetting.any():
-            final.update(self._reset(resetting, [None] * n))
-        live = ~resetting
-        stepped = np.flatnonzero(live)
-        if len(stepped):
-            sched.decide(stepped, a[stepped])
         track = np.where(live, self._first, 0.0)
         self._first[stepped] = 0.0
         plant_actions = np.zeros((n, 1), np.float32)

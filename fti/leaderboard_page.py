@@ -52,6 +52,7 @@ from collections import defaultdict
 import numpy as np
 
 from fti.leaderboard import COLUMNS, HEADERS, KIND_LABELS, SUITE_ORDER, group_by_suite, versus_best_classical
+from fti.leaderboard import _fmt  # a metric value as the Markdown table writes it
 from fti_env.validation import ConfigError
 
 FORMAT_NAME = "fti-leaderboard"
@@ -232,17 +233,6 @@ def page_data(results: list[dict]) -> list[dict]:
 
 
 # ------------------------------------------------------------------ HTML
-
-def _fmt(x, digits: int = 3) -> str:
-    """A metric value as the Markdown table writes it."""
-    if x is None:
-        return "n/a"
-    if isinstance(x, float):
-        if x != 0 and (abs(x) >= 1e4 or abs(x) < 1e-3):
-            return f"{x:.2e}"
-        return f"{x:.{digits}g}"
-    return str(x)
-
 
 def score_plot_svg(table: dict, width: int = 760) -> str:
     """The suite's scores as an inline SVG: one line per row (rank order), a dot at the mean and a bar over the

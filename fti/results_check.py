@@ -179,6 +179,14 @@ def show(x, limit: int = 200) -> str:
     return text if len(text) <= limit else f"{text[:limit]}... ({len(text)} characters)"
 
 
+#: what each JSON-schema rule asks, with its value ``want``; the message adds ", got <the value>"
+_RULE_MESSAGES = {
+    "minimum": "must be >= {want!r}", "maximum": "must be <= {want!r}", "const": "must be {want!r}",
+    "enum": "must be one of {want!r}", "pattern": "must match {want!r}", "minLength": "must not be empty",
+    "minItems": "must hold at least {want} item(s)", "uniqueItems": "must not repeat an item",
+}
+
+
 def _schema_message(err) -> str:
     rule, want, x = err.validator, err.validator_value, err.instance
     if isinstance(x, float) and not math.isfinite(x):
@@ -186,22 +194,8 @@ def _schema_message(err) -> str:
     if rule == "type":
         kinds = " or ".join(want) if isinstance(want, list) else want
         return f"expected {kinds}, got {show(x)}"
-    if rule == "minimum":
-        return f"must be >= {want!r}, got {show(x)}"
-    if rule == "maximum":
-        return f"must be <= {want!r}, got {show(x)}"
-    if rule == "const":
-        return f"must be {want!r}, got {show(x)}"
-    if rule == "enum":
-        return f"must be one of {want!r}, got {show(x)}"
-    if rule == "pattern":
-        return f"must match {want!r}, got {show(x)}"
-    if rule == "minLength":
-        return f"must not be empty, got {show(x)}"
-    if rule == "minItems":
-        return f"must hold at least {want} item(s), got {show(x)}"
-    if rule == "uniqueItems":
-        return f"must not repeat an item, got {show(x)}"
+    if rule in _RULE_MESSAGES:
+        return f"{_RULE_MESSAGES[rule].format(want=want)}, got {show(x)}"
     return err.message if len(err.message) <= 300 else err.message[:300] + "..."
 
 

@@ -204,6 +204,29 @@ def inner_loop_gain_per_s() -> float:
     return float(InnerLoop(load_model()).k_x)
 
 
+# ---------------------------------------------------------------------- rules shared with the surface task
+def check_force_limits(f_max_n: float, safety_force_n: float) -> None:
+    """Rule 2: the largest f_d below the safety limit and within what the arm can press (also the surface
+    scenario's, :func:`fti_env.surface_scenario.check_surface_feasible`)."""
+    if f_max_n >= safety_force_n:
+        raise ConfigError(f"force: max f_d {exact(f_max_n)} N must be below safety_force_n = {exact(safety_force_n)} N")
+    if f_max_n > arm_press_limit_n():
+        raise ConfigError(f"force: max f_d {exact(f_max_n)} N exceeds {exact(arm_press_limit_n())} N, what the arm's "
+                          f"motors can press at every pose of the workspace")
+
+
+def check_sensor(sensor, safety_force_n: float) -> None:
+    """Rule 9: the sensor's errors below the safety limit and its quantum at least MIN_RESOLUTION_N (or 0)."""
+    for name in ("bias_n", "noise_std_n", "resolution_n"):
+        value = abs(getattr(sensor, name))
+        if value >= safety_force_n:
+            raise ConfigError(f"sensor.{name}: |{exact(value)}| N must be below "
+                              f"safety_force_n = {exact(safety_force_n)} N")
+    if 0.0 < sensor.resolution_n < MIN_RESOLUTION_N:
+        raise ConfigError(f"sensor.resolution_n: {exact(sensor.resolution_n)} N is below {exact(MIN_RESOLUTION_N)} N "
+                          f"(use 0 for no quantisation)")
+
+
 # ---------------------------------------------------------------------- the validator
 def check_feasible(sc: "Scenario") -> None:
     """Raise :class:`ConfigError` for the first rule of the module docstring that ``sc`` breaks."""
@@ -237,11 +260,7 @@ def check_feasible(sc: "Scenario") -> None:
 
     # 2. f_d below the safety limit and within the arm's strength
     f_max = sc.force.max_n()
-    if f_max >= safety:
-        raise ConfigError(f"force: max f_d {exact(f_max)} N must be below safety_force_n = {exact(safety)} N")
-    if f_max > arm_press_limit_n():
-        raise ConfigError(f"force: max f_d {exact(f_max)} N exceeds {exact(arm_press_limit_n())} N, what the arm's motors "
-                          f"can press at every pose of the workspace")
+    check_force_limits(f_max, safety)
 
     # 4. f_d bandwidth
     if sc.force.kind == "sine":
@@ -272,13 +291,7 @@ def check_feasible(sc: "Scenario") -> None:
                     f"not below safety_force_n = {exact(safety)} N")
 
     # 9. sensor
-    for name in ("bias_n", "noise_std_n", "resolution_n"):
-        value = abs(getattr(sc.sensor, name))
-        if value >= safety:
-            raise ConfigError(f"sensor.{name}: |{exact(value)}| N must be below safety_force_n = {exact(safety)} N")
-    if 0.0 < sc.sensor.resolution_n < MIN_RESOLUTION_N:
-        raise ConfigError(f"sensor.resolution_n: {exact(sc.sensor.resolution_n)} N is below {exact(MIN_RESOLUTION_N)} N "
-                          f"(use 0 for no quantisation)")
+    check_sensor(sc.sensor, safety)
 
     # 7. workspace
     prof = sc.wall.profile

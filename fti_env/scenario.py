@@ -41,7 +41,8 @@ from fti_env.desired_force import DesiredForce
 from fti_env.feasibility import MAX_DURATION_S, MAX_PHYSICS_HZ, check_feasible
 from fti_env.force_sensor import SensorModel
 from fti_env.motion import Motion
-from fti_env.validation import ConfigError, as_float, as_int, as_name, as_text, check_keys, choice, exact, positive
+from fti_env.validation import (ConfigError, as_float, as_int, as_name, as_text, check_keys, choice, exact, from_source,
+                                positive)
 from fti_env.wall_profile import Flat, WallProfile
 from fti_env.wall_stiffness import StiffnessSchedule
 
@@ -62,8 +63,25 @@ class Wall:
         return self.x_e_m + self.profile.offset(s_m)
 
 
+class ControlGrid:
+    """The control grid of an episode from its ``duration_s``, ``control_hz`` and ``physics_hz`` (fields of the
+    dataclass that takes this in: :class:`Scenario` and :class:`~fti_env.surface_scenario.SurfaceScenario`)."""
+
+    @property
+    def substeps(self) -> int:
+        return self.physics_hz // self.control_hz
+
+    @property
+    def control_period_s(self) -> float:
+        return 1.0 / self.control_hz
+
+    @property
+    def n_control_steps(self) -> int:
+        return int(round(self.duration_s * self.control_hz))
+
+
 @dataclass(frozen=True)
-class Scenario:
+class Scenario(ControlGrid):
     name: str
     wall: Wall
     force: DesiredForce
@@ -79,18 +97,6 @@ class Scenario:
     contact_loss_limit_s: float = 1.0
     description: str = ""
 
-    @property
-    def substeps(self) -> int:
-        return self.physics_hz // self.control_hz
-
-    @property
-    def control_period_s(self) -> float:
-        return 1.0 / self.control_hz
-
-    @property
-    def n_control_steps(self) -> int:
-        return int(round(self.duration_s * self.control_hz))
-
     def f_d_rms_n(self) -> float:
         """RMS(f_d) (N) over the whole episode on the control grid t_k = k / control_hz, k = 0 .. n_control_steps:
         the score's fixed normaliser (:func:`fti.score.reference_rms_n`)."""
@@ -102,8 +108,7 @@ class Scenario:
         try:
             return cls._from_config(cfg, source)
         except ConfigError as exc:
-            msg = str(exc)
-            raise ConfigError(msg if msg.startswith(source) else f"{source}: {msg}") from None
+            raise from_source(exc, source) from None
 
     @classmethod
     def _from_config(cls, cfg: Any, source: str) -> "Scenario":

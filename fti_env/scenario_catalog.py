@@ -45,8 +45,14 @@ def load_scenario(spec: Any):
     if isinstance(spec, (Scenario, ScenarioFamily)):
         return spec
     cfg, source = resolve_source(spec)
+    return build_from_config(cfg, source, Scenario, ScenarioFamily)
+
+
+def build_from_config(cfg: Any, source: str, scenario_cls: type, family_cls: type):
+    """``family_cls.from_config`` for a mapping with a ``family:`` key, else ``scenario_cls.from_config``, the
+    scenario named ``source`` when it does not name itself (the loaders of the wall and of the surface task)."""
     if isinstance(cfg, dict) and "family" in cfg:
-        return ScenarioFamily.from_config(cfg, source)
+        return family_cls.from_config(cfg, source)
     if isinstance(cfg, dict) and "name" not in cfg:
         cfg = {**cfg, "name": source}
-    return Scenario.from_config(cfg, source)
+    return scenario_cls.from_config(cfg, source)

@@ -22,19 +22,36 @@ with a family draws one member from the env's ``np_random``:
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TypeVar
 
 import numpy as np
 
 from fti_env.desired_force import force_class
 from fti_env.scenario import Scenario
-from fti_env.validation import ConfigError, as_float, as_name, as_text, check_keys, exact, float_list
+from fti_env.validation import ConfigError, as_float, as_name, as_text, check_keys, exact, float_list, from_source
 from fti_env.wall_profile import profile_class
 
 X_E_NOMINAL_M = 0.4
 MAX_DRAWS = 100
 _FAMILY_KEYS = ["k_e_n_per_m", "stiffness_switch_probability", "stiffness_switch_time_fraction", "stiffness_switch_ratio",
                 "profiles", "f_d_n", "force_kinds", "x_e_offset_m", "x_d_depth_m", "noise_probability", "noise_std_n"]
+
+
+_T = TypeVar("_T")
+
+
+def first_valid_draw(name: str, draw: Callable[[], _T]) -> _T:
+    """``draw()`` again while the scenario checks refuse it (a :class:`ConfigError`), up to MAX_DRAWS tries; then a
+    ConfigError naming the family ``name`` and the last refusal. The draw loop of every family (wall and surface)."""
+    last = None
+    for _ in range(MAX_DRAWS):
+        try:
+            return draw()
+        except ConfigError as exc:
+            last = exc
+    raise ConfigError(f"{name}: no valid draw in {MAX_DRAWS} tries; the last: {last}")
 
 
 def _range(field: str, value, positive_values: bool = False) -> tuple[float, float]:
@@ -108,20 +125,14 @@ class ScenarioFamily:
             fam.sample(np.random.default_rng(0))  # validates base against the scenario schema
             return fam
         except ConfigError as exc:
-            msg = str(exc)
-            raise ConfigError(msg if msg.startswith(source) else f"{source}: {msg}") from None
+            raise from_source(exc, source) from None
 
     def sample(self, rng: np.random.Generator, name: str | None = None) -> Scenario:
         """Draw one concrete scenario from the family. A draw that the scenario checks refuse (the
         physical feasibility rules of :mod:`fti_env.feasibility`) is drawn again, up to MAX_DRAWS
         times: the family is its ranges conditioned on feasibility (of 4000 draws, random/train has
         none refused, random/test 4: a large f_d into a soft wall pushes the tool out of the workspace)."""
-        for _ in range(MAX_DRAWS):
-            try:
-                return Scenario.from_config(self._draw(rng, name), source=self.name)
-            except ConfigError as exc:
-                last = exc
-        raise ConfigError(f"{self.name}: no valid draw in {MAX_DRAWS} tries; the last: {last}")
+        return first_valid_draw(self.name, lambda: Scenario.from_config(self._draw(rng, name), source=self.name))
 
     def _draw(self, rng: np.random.Generator, name: str | None) -> dict:
         duration = as_float("base.duration_s", self.base.get("duration_s", Scenario.duration_s))

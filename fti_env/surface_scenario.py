@@ -63,14 +63,16 @@ from fti_env.feasibility import (
     MAX_PHYSICS_HZ,
     MAX_TOOL_ACCELERATION_M_S2,
     MAX_TOOL_SPEED_M_S,
-    MIN_RESOLUTION_N,
-    arm_press_limit_n,
+    check_force_limits,
+    check_sensor,
     control_stiffness_bound_n_per_m,
     stiffness_bound_n_per_m,
     worst_inverse_mass_per_kg,
 )
 from fti_env.force_sensor import SensorModel
-from fti_env.scenario_catalog import resolve_source
+from fti_env.scenario import ControlGrid
+from fti_env.scenario_catalog import build_from_config, resolve_source
+from fti_env.scenario_family import first_valid_draw
 from fti_env.surface_model import orientation_quat
 from fti_env.surface_stroke import STROKE_KINDS, Stroke, lift
 from fti_env.surfaces import (
@@ -98,6 +100,7 @@ from fti_env.validation import (
     choice,
     exact,
     float_list,
+    from_source,
     non_negative,
     positive,
 )
@@ -119,7 +122,7 @@ _KEYS = ["name", "description", "surface", "surface_error", "stroke", "force", "
 
 
 @dataclass(frozen=True, eq=False)
-class SurfaceScenario:
+class SurfaceScenario(ControlGrid):
     name: str
     nominal: Surface
     true: Surface
@@ -144,25 +147,12 @@ class SurfaceScenario:
     tilt_azimuth_rad: float = 0.0
     config: dict = field(default_factory=dict, repr=False)
 
-    @property
-    def substeps(self) -> int:
-        return self.physics_hz // self.control_hz
-
-    @property
-    def control_period_s(self) -> float:
-        return 1.0 / self.control_hz
-
-    @property
-    def n_control_steps(self) -> int:
-        return round(self.duration_s * self.control_hz)
-
     @classmethod
     def from_config(cls, cfg: Any, source: str = "scenario") -> SurfaceScenario:
         try:
             return cls._from_config(cfg, source)
         except ConfigError as exc:
-            msg = str(exc)
-            raise ConfigError(msg if msg.startswith(source) else f"{source}: {msg}") from None
+            raise from_source(exc, source) from None
 
     @classmethod
     def _from_config(cls, cfg: Any, source: str) -> SurfaceScenario:
@@ -295,19 +285,9 @@ def check_surface_feasible(sc: SurfaceScenario) -> None:
                           f"after duration_s = {exact(sc.duration_s)} s")
     # 5. f_d
     f_max = sc.force.max_n()
-    if f_max >= safety:
-        raise ConfigError(f"force: max f_d {exact(f_max)} N must be below safety_force_n = {exact(safety)} N")
-    if f_max > arm_press_limit_n():
-        raise ConfigError(f"force: max f_d {exact(f_max)} N exceeds {exact(arm_press_limit_n())} N, what the arm's "
-                          f"motors can press at every pose of the workspace")
+    check_force_limits(f_max, safety)
     # 9. sensor
-    for name in ("bias_n", "noise_std_n", "resolution_n"):
-        value = abs(getattr(sc.sensor, name))
-        if value >= safety:
-            raise ConfigError(f"sensor.{name}: |{exact(value)}| N must be below safety_force_n = {exact(safety)} N")
-    if 0.0 < sc.sensor.resolution_n < MIN_RESOLUTION_N:
-        raise ConfigError(f"sensor.resolution_n: {exact(sc.sensor.resolution_n)} N is below {exact(MIN_RESOLUTION_N)} N "
-                          f"(use 0 for no quantisation)")
+    check_sensor(sc.sensor, safety)
     # 7. motion
     law = sc.stroke.time_law()
     v_s, a_s = law.peak_speed_m_s(), law.peak_acceleration_m_s2()
@@ -377,7 +357,6 @@ _FAMILY_KEYS = ["surfaces", "feature_probability", "features", "position_jitter_
                 "sensor_delay_steps", "noise_probability", "noise_std_n", "standoff_probability", "standoff_m"]
 #: the nominal surface's origin of a family draw, before the jitter: today's wall point at mid-stroke height
 ORIGIN_M = (0.4, 0.0, 0.42)
-MAX_DRAWS = 100
 #: the families' friction regularisation speed (m/s): rule 8 holds with it up to mu = 0.6 at f_d = 80 N
 FAMILY_V_EPS_M_S = 0.03
 
@@ -429,7 +408,7 @@ class SurfaceFamily:
     ``normal_tilt_rad`` about a uniform azimuth), the true surface's error, a stroke kind and its ranges, the
     speed, f_d and its kind, k_e (log-uniform, a switch with ``stiffness_switch_probability``), damping, mu,
     the delay (uniform integer), the sensor noise, the start. A draw the scenario checks refuse is drawn again
-    (up to :data:`MAX_DRAWS` times)."""
+    (up to :data:`fti_env.scenario_family.MAX_DRAWS` times)."""
 
     name: str
     base: dict
@@ -481,17 +460,11 @@ class SurfaceFamily:
             fam.sample(np.random.default_rng(0))  # validates base and the ranges against the scenario schema
             return fam
         except ConfigError as exc:
-            msg = str(exc)
-            raise ConfigError(msg if msg.startswith(source) else f"{source}: {msg}") from None
+            raise from_source(exc, source) from None
 
     def sample(self, rng: np.random.Generator, name: str | None = None) -> SurfaceScenario:
-        last = None
-        for _ in range(MAX_DRAWS):
-            try:
-                return SurfaceScenario.from_config(self.draw_config(rng, name), source=self.name)
-            except ConfigError as exc:
-                last = exc
-        raise ConfigError(f"{self.name}: no valid draw in {MAX_DRAWS} tries; the last: {last}")
+        return first_valid_draw(self.name,
+                                lambda: SurfaceScenario.from_config(self.draw_config(rng, name), source=self.name))
 
     def draw_config(self, rng: np.random.Generator, name: str | None = None) -> dict:
         """One member's scenario mapping (every number drawn in a fixed order)."""
@@ -579,11 +552,7 @@ def load_surface_scenario(spec: Any):
         cfg, source = read_yaml(path), spec
     else:
         cfg, source = resolve_source(spec)
-    if isinstance(cfg, dict) and "family" in cfg:
-        return SurfaceFamily.from_config(cfg, source)
-    if isinstance(cfg, dict) and "name" not in cfg:
-        cfg = {**cfg, "name": source}
-    return SurfaceScenario.from_config(cfg, source)
+    return build_from_config(cfg, source, SurfaceScenario, SurfaceFamily)
 
 
 def surface_scenario_names() -> list[str]:

@@ -16,6 +16,13 @@ class ConfigError(ValueError):
     """Invalid user input; the message names the field and what is allowed."""
 
 
+def from_source(exc: ConfigError, source: str) -> ConfigError:
+    """``exc`` naming the config it came from: ``source: `` put in front of its message unless it starts so
+    already (raise it ``from None``)."""
+    msg = str(exc)
+    return ConfigError(msg if msg.startswith(source) else f"{source}: {msg}")
+
+
 #: the most entries a list of numbers may have (a schedule's switches, a profile's points): far more than
 #: any benchmark case needs, few enough that checking them stays instant
 MAX_LIST_LENGTH = 1000

@@ -249,6 +249,20 @@ class Flat(WallProfile):
         return np.zeros(len(s))
 
 
+def triangle_offset(amplitude_m, center_m: Any, half_width_m: Any, s: np.ndarray) -> np.ndarray:
+    """``amplitude_m * max(0, 1 - |s - center_m| / half_width_m)`` elementwise (parameters scalars or one per
+    element of ``s``): the triangle of the indent and burr here and of the 3-D burr and indent features
+    (:mod:`fti_env.surfaces.features`), each passing its own signed amplitude."""
+    u = 1.0 - np.abs(s - center_m) / half_width_m
+    return amplitude_m * np.where(u > 0.0, u, 0.0)  # Python's max(0.0, u): u only where u > 0.0
+
+
+def triangle_slope(amplitude_m, center_m: Any, half_width_m: Any, s: np.ndarray) -> np.ndarray:
+    """d/ds of :func:`triangle_offset`, right-sided at the centre, 0 from the feet on."""
+    d = s - center_m
+    return np.where(np.abs(d) >= half_width_m, 0.0, -amplitude_m / half_width_m * np.where(d >= 0, 1.0, -1.0))
+
+
 class _Triangle(WallProfile):
     """A triangular bump of signed amplitude ``_amplitude_m`` over center_m +- half_width_m
     (the subclasses declare the fields, so each keeps its own order)."""
@@ -289,13 +303,11 @@ class _Triangle(WallProfile):
 
     @staticmethod
     def offset_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
-        u = 1.0 - np.abs(s - p[:, 1]) / p[:, 2]
-        return p[:, 0] * np.where(u > 0.0, u, 0.0)  # Python's max(0.0, u): u only where u > 0.0
+        return triangle_offset(p[:, 0], p[:, 1], p[:, 2], s)
 
     @staticmethod
     def slope_array(p: np.ndarray, s: np.ndarray) -> np.ndarray:
-        d = s - p[:, 1]
-        return np.where(np.abs(d) >= p[:, 2], 0.0, -p[:, 0] / p[:, 2] * np.where(d >= 0, 1.0, -1.0))
+        return triangle_slope(p[:, 0], p[:, 1], p[:, 2], s)
 
 
 @register_profile

@@ -60,9 +60,6 @@ from fti_env.validation import ConfigError, as_float, check_keys, choice
 MAX_SLOPE = wall_profile.MAX_SLOPE
 #: bound on (sum of the features' max |delta|) x (the base's max |curvature|)
 MAX_OFFSET_CURVATURE = 0.5
-_SIZE = {"low": 0.0, "high": wall_profile.MAX_SIZE_M}
-_POSITION = {"low": -wall_profile.MAX_POSITION_M, "high": wall_profile.MAX_POSITION_M}
-_HALF_WIDTH = {"low": 0.0, "low_inclusive": False, "high": wall_profile.MAX_HALF_WIDTH_M}
 _DIRECTION = {"low": -2.0 * math.pi, "high": 2.0 * math.pi}
 
 _FEATURES: dict[str, type["Feature"]] = {}
@@ -115,21 +112,18 @@ class Feature:
 
 
 class _Triangle(Feature):
-    """A triangle of signed amplitude over center_m +- half_width_m."""
+    """A triangle of signed amplitude over center_m +- half_width_m (the wall's, with the bounds of its
+    burr and indent)."""
 
-    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {
-        "height_m": _SIZE, "depth_m": _SIZE, "center_m": _POSITION, "half_width_m": _HALF_WIDTH}
+    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = wall_profile.Burr.LIMITS
 
     @property
     def amplitude_m(self) -> float:
         raise NotImplementedError
 
     def profile(self, s):
-        d = s - self.center_m
-        inside = np.abs(d) < self.half_width_m
-        delta = self.amplitude_m * np.maximum(0.0, 1.0 - np.abs(d) / self.half_width_m)
-        slope = np.where(inside, -self.amplitude_m / self.half_width_m * np.where(d >= 0.0, 1.0, -1.0), 0.0)
-        return delta, slope, np.zeros_like(s)
+        shape = (self.amplitude_m, self.center_m, self.half_width_m, s)
+        return wall_profile.triangle_offset(*shape), wall_profile.triangle_slope(*shape), np.zeros_like(s)
 
     def max_abs_slope(self) -> float:
         return abs(self.amplitude_m) / self.half_width_m
@@ -142,9 +136,9 @@ class _Triangle(Feature):
 @dataclass(frozen=True)
 class Burr(_Triangle):
     kind: ClassVar[str] = "burr"
-    height_m: float = 0.005
-    center_m: float = 0.2
-    half_width_m: float = 0.1
+    height_m: float = wall_profile.Burr.height_m
+    center_m: float = wall_profile.Burr.center_m
+    half_width_m: float = wall_profile.Burr.half_width_m
     direction_rad: float = 0.0
 
     @property
@@ -156,9 +150,9 @@ class Burr(_Triangle):
 @dataclass(frozen=True)
 class Indent(_Triangle):
     kind: ClassVar[str] = "indent"
-    depth_m: float = 0.010
-    center_m: float = 0.2
-    half_width_m: float = 0.1
+    depth_m: float = wall_profile.Indent.depth_m
+    center_m: float = wall_profile.Indent.center_m
+    half_width_m: float = wall_profile.Indent.half_width_m
     direction_rad: float = 0.0
 
     @property
@@ -170,12 +164,10 @@ class Indent(_Triangle):
 @dataclass(frozen=True)
 class Step(Feature):
     kind: ClassVar[str] = "step"
-    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {
-        "height_m": _SIZE, "position_m": _POSITION,
-        "ramp_slope": {"low": 0.0, "low_inclusive": False, "high": MAX_SLOPE}}
-    height_m: float = 0.003
-    position_m: float = 0.2
-    ramp_slope: float = 0.1
+    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = wall_profile.Step.LIMITS
+    height_m: float = wall_profile.Step.height_m
+    position_m: float = wall_profile.Step.position_m
+    ramp_slope: float = wall_profile.Step.ramp_slope
     direction_rad: float = 0.0
 
     def profile(self, s):
@@ -197,12 +189,10 @@ class Step(Feature):
 @dataclass(frozen=True)
 class Texture(Feature):
     kind: ClassVar[str] = "texture"
-    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = {
-        "amplitude_m": _SIZE,
-        "wavelength_m": {"low": wall_profile.MIN_WAVELENGTH_M, "high": wall_profile.MAX_WAVELENGTH_M}}
-    amplitude_m: float = 0.002
-    wavelength_m: float = 0.1
-    phase_rad: float = 0.0
+    LIMITS: ClassVar[Mapping[str, Mapping[str, Any]]] = wall_profile.Sinusoid.LIMITS
+    amplitude_m: float = wall_profile.Sinusoid.amplitude_m
+    wavelength_m: float = wall_profile.Sinusoid.wavelength_m
+    phase_rad: float = wall_profile.Sinusoid.phase_rad
     direction_rad: float = 0.0
 
     def profile(self, s):
