@@ -100,3 +100,22 @@ def shard_file(tmp_path_factory):
     run_shard(Plan(runs=("lee_buss:tuned",), label=None, suite=suite, seeds=suite.seeds), path, "0/1",
               traces=False)
     return path
+
+
+def fails_one_line(argv, match, capsys):
+    """``fti`` with ``argv`` exits 2 with one line on stderr that matches ``match``; returns the line."""
+    from fti.cli import main
+
+    capsys.readouterr()
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and re.search(match, err), err
+    return err
+
+
+def no_work(monkeypatch, target: str) -> None:
+    """Make the command's work function ``target`` fail the test if it is ever called."""
+    def work(*args, **kwargs):
+        raise AssertionError(f"{target} ran before the bad input was refused")
+
+    monkeypatch.setattr(target, work)

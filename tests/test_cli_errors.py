@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import scenario_dict
+from conftest import fails_one_line, no_work, scenario_dict
 from fti import cli_args
 from fti.cli import main
 from fti_env.validation import ConfigError
@@ -24,22 +24,6 @@ def short_scenario(tmp_path):
     cfg = {**scenario_dict("paper/fig6", duration_s=0.1), "name": "short"}
     path.write_text(yaml.safe_dump(cfg))
     return str(path)
-
-
-def _fails(argv, match, capsys):
-    """The command exits 2 with one line on stderr that matches."""
-    assert main(argv) == 2
-    err = capsys.readouterr().err.strip()
-    assert "\n" not in err and re.search(match, err), err
-    return err
-
-
-def _no_work(monkeypatch, target: str) -> None:
-    """Make the command's work function fail the test if it is ever called."""
-    def work(*args, **kwargs):
-        raise AssertionError(f"{target} ran before the bad argument was refused")
-
-    monkeypatch.setattr(target, work)
 
 
 def _files(folder: Path) -> list[str]:
@@ -56,16 +40,16 @@ def _files(folder: Path) -> list[str]:
 def test_bad_out_fails_before_the_evaluation(tmp_path, short_scenario, out, match, capsys, monkeypatch):
     (tmp_path / "is_a_dir.json").mkdir()
     (tmp_path / "a_file").write_text("x")
-    _no_work(monkeypatch, "fti.evaluation.evaluate")
+    no_work(monkeypatch, "fti.evaluation.evaluate")
     before = _files(tmp_path)
-    _fails(["eval", "pure_impedance:paper", "--scenario", short_scenario, "--quiet",
+    fails_one_line(["eval", "pure_impedance:paper", "--scenario", short_scenario, "--quiet",
             "--out", out.format(tmp=tmp_path)], match, capsys)
     assert _files(tmp_path) == before  # nothing orphaned
 
 
 def test_companion_that_is_a_folder_is_refused(tmp_path, short_scenario, capsys):
     (tmp_path / "r.traces.npz").mkdir()
-    _fails(["eval", "pure_impedance:paper", "--scenario", short_scenario, "--quiet", "--out",
+    fails_one_line(["eval", "pure_impedance:paper", "--scenario", short_scenario, "--quiet", "--out",
             str(tmp_path / "r.json")], r"--out: '.*r\.traces\.npz' is a folder", capsys)
 
 
@@ -84,8 +68,8 @@ def test_other_commands_check_outputs_first(tmp_path, short_scenario, argv, work
     results = tmp_path / "r.json"
     assert main(["eval", "pure_impedance:paper", "--scenario", short_scenario, "--quiet", "--out", str(results)]) == 0
     capsys.readouterr()
-    _no_work(monkeypatch, work)
-    _fails([a.format(results=results) for a in argv], match, capsys)
+    no_work(monkeypatch, work)
+    fails_one_line([a.format(results=results) for a in argv], match, capsys)
 
 
 # ---------------------------------------------------------------------- 11.3: results and traces are one unit
@@ -99,10 +83,10 @@ def test_traces_named_from_the_full_results_name_and_checked_by_plot(tmp_path, s
     assert main(["plot", str(a), "--out", str(tmp_path / "plots")]) == 0
     # B's traces beside A's results: refused, naming both
     os.replace(tmp_path / "o" / "run.2.traces.npz", tmp_path / "o" / "run.1.traces.npz")
-    _fails(["plot", str(a), "--out", str(tmp_path / "plots")],
+    fails_one_line(["plot", str(a), "--out", str(tmp_path / "plots")],
            r"run\.1\.traces\.npz: traces of another results file, not of .*run\.1\.json", capsys)
     (tmp_path / "o" / "run.1.traces.npz").unlink()
-    _fails(["plot", str(a), "--out", str(tmp_path / "plots")], r"run\.1\.traces\.npz: no traces file beside", capsys)
+    fails_one_line(["plot", str(a), "--out", str(tmp_path / "plots")], r"run\.1\.traces\.npz: no traces file beside", capsys)
 
 
 # ---------------------------------------------------------------------- 11.2: leaderboard never writes nothing
@@ -110,7 +94,7 @@ def test_empty_results_folder_keeps_the_leaderboard(tmp_path, capsys):
     (tmp_path / "e").mkdir()
     board = tmp_path / "LEADERBOARD.md"
     board.write_text("the old board\n")
-    _fails(["leaderboard", str(tmp_path / "e"), "--out", str(board)], r"no results JSON files", capsys)
+    fails_one_line(["leaderboard", str(tmp_path / "e"), "--out", str(board)], r"no results JSON files", capsys)
     assert board.read_text() == "the old board\n"
 
 
@@ -149,11 +133,11 @@ def test_slug(text, expected):
     (["--suite", "dev"], r"give either --suite or --scenario, not both"),
 ])
 def test_bad_eval_numbers(short_scenario, extra, match, capsys):
-    _fails(["eval", "pure_impedance:paper", "--scenario", short_scenario, "--quiet", *extra], match, capsys)
+    fails_one_line(["eval", "pure_impedance:paper", "--scenario", short_scenario, "--quiet", *extra], match, capsys)
 
 
 def test_duplicated_scenario_refused(short_scenario, capsys):
-    _fails(["eval", "pure_impedance:paper", "--scenario", short_scenario, short_scenario, "--quiet"],
+    fails_one_line(["eval", "pure_impedance:paper", "--scenario", short_scenario, short_scenario, "--quiet"],
            r"--scenario: '.*short\.yaml' is given twice", capsys)
 
 
@@ -175,13 +159,13 @@ def test_workers_capped_at_the_jobs(tmp_path, short_scenario):
 ])
 def test_bad_numbers_elsewhere(tmp_path, argv, match, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)  # a command that wrongly went ahead would write its default paths here
-    _fails([a.format(tmp=tmp_path) for a in argv], match, capsys)
+    fails_one_line([a.format(tmp=tmp_path) for a in argv], match, capsys)
 
 
 def test_non_utf8_scenario_is_one_line(tmp_path, capsys):
     path = tmp_path / "latin1.yaml"
     path.write_bytes(b"name: caf\xe9\n")
-    _fails(["eval", "pure_impedance:paper", "--scenario", str(path), "--quiet"], r"not UTF-8 text", capsys)
+    fails_one_line(["eval", "pure_impedance:paper", "--scenario", str(path), "--quiet"], r"not UTF-8 text", capsys)
 
 
 @pytest.mark.parametrize("edit, match", [
@@ -201,7 +185,7 @@ def test_malformed_results_are_one_line(tmp_path, custom_file, edit, match, caps
     capsys.readouterr()
     for argv in (["leaderboard", str(out)], ["compare", str(out), str(out)], ["plot", str(out), "--out",
                                                                               str(tmp_path / "p")]):
-        _fails(argv, rf"{re.escape(str(out))}: {match}", capsys)
+        fails_one_line(argv, rf"{re.escape(str(out))}: {match}", capsys)
 
 
 def test_video_of_an_episode_without_frames_is_a_config_error(tmp_path):
@@ -221,7 +205,7 @@ def test_compare_without_episodes_is_one_line(tmp_path, short_scenario, capsys):
     del data["episodes"]
     b.write_text(json.dumps(data))
     capsys.readouterr()
-    _fails(["compare", str(a), str(b)], r"episodes", capsys)
+    fails_one_line(["compare", str(a), str(b)], r"episodes", capsys)
 
 
 def test_unit_helpers():

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import scenario_dict
+from conftest import fails_one_line, no_work, scenario_dict
 from fti.cli import main
 from fti_env.config_files import config_path
 
@@ -31,23 +31,6 @@ def results(tmp_path, short_scenario):
     out = tmp_path / "r.json"
     assert main(["eval", "pure_impedance:paper", "--scenario", str(short_scenario), "--quiet", "--out", str(out)]) == 0
     return out
-
-
-def _fails(argv, match, capsys):
-    """The command exits 2 with one line on stderr that matches."""
-    capsys.readouterr()
-    assert main(argv) == 2
-    err = capsys.readouterr().err.strip()
-    assert "\n" not in err and re.search(match, err), err
-    return err
-
-
-def _no_work(monkeypatch, target: str) -> None:
-    """Make the command's work function fail the test if it is ever called."""
-    def work(*args, **kwargs):
-        raise AssertionError(f"{target} ran before the bad output was refused")
-
-    monkeypatch.setattr(target, work)
 
 
 class _Reached(Exception):
@@ -75,8 +58,8 @@ def _digests(folder: Path) -> dict[str, str]:
 # ---------------------------------------------------------------------- an output is never an input
 def test_leaderboard_never_replaces_its_input(results, capsys, monkeypatch):
     before = results.read_bytes()
-    _no_work(monkeypatch, "fti.leaderboard.render")
-    _fails(["leaderboard", str(results), "--out", str(results)],
+    no_work(monkeypatch, "fti.leaderboard.render")
+    fails_one_line(["leaderboard", str(results), "--out", str(results)],
            r"--out: '.*r\.json' is the input '.*r\.json' \(the same file\)", capsys)
     assert results.read_bytes() == before
 
@@ -86,14 +69,14 @@ def test_leaderboard_refuses_another_name_of_its_input(results, link, capsys):
     before = results.read_bytes()
     board = results.with_name("board.md")
     link(results, board)
-    _fails(["leaderboard", str(results), "--out", str(board)],
+    fails_one_line(["leaderboard", str(results), "--out", str(board)],
            r"--out: '.*board\.md' is the input '.*r\.json'", capsys)
     assert results.read_bytes() == before
 
 
 def test_leaderboard_refuses_a_file_of_its_input_folder(results, capsys):
     before = results.read_bytes()
-    _fails(["leaderboard", str(results.parent), "--out", str(results)], r"--out: .* is the input", capsys)
+    fails_one_line(["leaderboard", str(results.parent), "--out", str(results)], r"--out: .* is the input", capsys)
     assert results.read_bytes() == before
 
 
@@ -110,9 +93,9 @@ def test_merge_never_replaces_a_shard(tmp_path, short_scenario, capsys, monkeypa
     assert main(["eval", "pure_impedance:paper", "--scenario", str(short_scenario), "--quiet",
                  "--shard", "0/1", "--jsonl", str(shard), "--no-traces"]) == 0
     before = shard.read_bytes()
-    _no_work(monkeypatch, "fti.evaluation.evaluate")
-    _fails(["merge", str(shard), "--out", str(shard)], r"--out: '.*shard\.json' is the input '.*shard\.json'", capsys)
-    _fails(["merge", str(shard), "--out", str(shard), "--force"], r"--out: .* is the input", capsys)  # never
+    no_work(monkeypatch, "fti.evaluation.evaluate")
+    fails_one_line(["merge", str(shard), "--out", str(shard)], r"--out: '.*shard\.json' is the input '.*shard\.json'", capsys)
+    fails_one_line(["merge", str(shard), "--out", str(shard), "--force"], r"--out: .* is the input", capsys)  # never
     assert shard.read_bytes() == before
 
 
@@ -120,15 +103,15 @@ def test_eval_never_writes_over_what_it_reads(tmp_path, short_scenario, capsys, 
     before = short_scenario.read_bytes()
     out = tmp_path / "r.json"
     out.symlink_to(short_scenario)
-    _no_work(monkeypatch, "fti.evaluation.evaluate")
+    no_work(monkeypatch, "fti.evaluation.evaluate")
     for extra in ([], ["--force"]):
-        _fails(["eval", "pure_impedance:paper", "--scenario", str(short_scenario), "--quiet", "--out", str(out),
+        fails_one_line(["eval", "pure_impedance:paper", "--scenario", str(short_scenario), "--quiet", "--out", str(out),
                 *extra], r"--out: '.*r\.json' is the input '.*short\.yaml'", capsys)
     companion = tmp_path / "s.episodes.csv"  # a file written beside the results
     os.link(short_scenario, companion)
-    _fails(["eval", "pure_impedance:paper", "--scenario", str(short_scenario), "--quiet",
+    fails_one_line(["eval", "pure_impedance:paper", "--scenario", str(short_scenario), "--quiet",
             "--out", str(tmp_path / "s.json")], r"--out: '.*s\.episodes\.csv' is the input '.*short\.yaml'", capsys)
-    _fails(["eval", "pure_impedance:paper", "--scenario", str(short_scenario), "--quiet",
+    fails_one_line(["eval", "pure_impedance:paper", "--scenario", str(short_scenario), "--quiet",
             "--shard", "0/1", "--jsonl", str(short_scenario)], r"--jsonl: .* is the input", capsys)
     assert short_scenario.read_bytes() == before
 
@@ -140,11 +123,11 @@ def test_eval_never_writes_over_its_suite(tmp_path, short_scenario, capsys, monk
     (tmp_path / "out").mkdir()
     os.symlink(suite, tmp_path / "out" / "pure_impedance-paper.json")
     os.symlink(short_scenario, tmp_path / "out" / "lee_buss-paper.traces.npz")  # a scenario the suite lists
-    _no_work(monkeypatch, "fti.evaluation.evaluate")
-    _no_work(monkeypatch, "fti.evaluation.evaluate_each")
-    _fails(["eval", "pure_impedance:paper", "--suite", str(suite), "--quiet", "--out-dir", str(tmp_path / "out")],
+    no_work(monkeypatch, "fti.evaluation.evaluate")
+    no_work(monkeypatch, "fti.evaluation.evaluate_each")
+    fails_one_line(["eval", "pure_impedance:paper", "--suite", str(suite), "--quiet", "--out-dir", str(tmp_path / "out")],
            r"--out-dir: '.*pure_impedance-paper\.json' is the input '.*s\.yaml'", capsys)
-    _fails(["eval", "lee_buss:paper", "pure_impedance:paper", "--suite", str(suite), "--quiet",
+    fails_one_line(["eval", "lee_buss:paper", "pure_impedance:paper", "--suite", str(suite), "--quiet",
             "--out-dir", str(tmp_path / "out"), "--force"],
            r"--out-dir: '.*lee_buss-paper\.traces\.npz' is the input '.*short\.yaml'", capsys)
     assert (suite.read_bytes(), short_scenario.read_bytes()) == before
@@ -154,9 +137,9 @@ def test_run_never_writes_over_its_scenario(tmp_path, short_scenario, capsys, mo
     before = short_scenario.read_bytes()
     (tmp_path / "out").mkdir()
     os.symlink(short_scenario, tmp_path / "out" / "short.yaml.png")  # the figure's name for this scenario
-    _no_work(monkeypatch, "fti.rollout.run_episode")
+    no_work(monkeypatch, "fti.rollout.run_episode")
     monkeypatch.chdir(tmp_path)
-    _fails(["run", "short.yaml", "--out", "out"], r"--out: 'out/short\.yaml\.png' is the input 'short\.yaml'", capsys)
+    fails_one_line(["run", "short.yaml", "--out", "out"], r"--out: 'out/short\.yaml\.png' is the input 'short\.yaml'", capsys)
     assert short_scenario.read_bytes() == before
 
 
@@ -165,8 +148,8 @@ def test_eval_replaces_results_only_with_force(results, short_scenario, capsys, 
     files = [results, results.with_name("r.traces.npz"), results.with_name("r.episodes.csv")]
     before = [f.read_bytes() for f in files]
     with monkeypatch.context() as m:
-        _no_work(m, "fti.evaluation.evaluate")
-        _fails(["eval", "lee_buss:paper", "--scenario", str(short_scenario), "--quiet", "--out", str(results)],
+        no_work(m, "fti.evaluation.evaluate")
+        fails_one_line(["eval", "lee_buss:paper", "--scenario", str(short_scenario), "--quiet", "--out", str(results)],
                r"--out: '.*r\.json' exists; pass --force to replace it", capsys)
     assert [f.read_bytes() for f in files] == before
     assert main(["eval", "lee_buss:paper", "--scenario", str(short_scenario), "--quiet", "--out", str(results),
@@ -178,8 +161,8 @@ def test_eval_out_dir_replaces_only_with_force(tmp_path, short_scenario, capsys,
     out = tmp_path / "out"
     out.mkdir()
     (out / "lee_buss-paper.json").write_text("{}")
-    _no_work(monkeypatch, "fti.evaluation.evaluate_each")
-    _fails(["eval", "pure_impedance:paper", "lee_buss:paper", "--scenario", str(short_scenario), "--quiet",
+    no_work(monkeypatch, "fti.evaluation.evaluate_each")
+    fails_one_line(["eval", "pure_impedance:paper", "lee_buss:paper", "--scenario", str(short_scenario), "--quiet",
             "--out-dir", str(out)], r"--out-dir: '.*lee_buss-paper\.json' exists; pass --force", capsys)
     assert (out / "lee_buss-paper.json").read_text() == "{}"
 
@@ -190,8 +173,8 @@ def test_merge_replaces_results_only_with_force(tmp_path, short_scenario, result
                  "--shard", "0/1", "--jsonl", str(shard), "--no-traces"]) == 0
     before = results.read_bytes()
     with monkeypatch.context() as m:
-        _no_work(m, "fti.evaluation.evaluate")
-        _fails(["merge", str(shard), "--out", str(results), "--no-traces"], r"--out: '.*r\.json' exists", capsys)
+        no_work(m, "fti.evaluation.evaluate")
+        fails_one_line(["merge", str(shard), "--out", str(results), "--no-traces"], r"--out: '.*r\.json' exists", capsys)
     assert results.read_bytes() == before
     assert main(["merge", str(shard), "--out", str(results), "--no-traces", "--force"]) == 0
 
@@ -199,8 +182,8 @@ def test_merge_replaces_results_only_with_force(tmp_path, short_scenario, result
 def test_suite_build_replaces_a_suite_only_with_force(tmp_path, capsys, monkeypatch):
     out = tmp_path / "x.yaml"
     out.write_text("the old suite\n")
-    _no_work(monkeypatch, "fti.suites.build_suite")
-    _fails(["suite", "build", "x", "--family", "random/train", "--seed", "1", "--out", str(out)],
+    no_work(monkeypatch, "fti.suites.build_suite")
+    fails_one_line(["suite", "build", "x", "--family", "random/train", "--seed", "1", "--out", str(out)],
            r"--out: '.*x\.yaml' exists; pass --force to replace it", capsys)
     assert out.read_text() == "the old suite\n"
 
@@ -236,7 +219,7 @@ def test_shipped_suites_need_an_explicit_path_and_force(capsys, monkeypatch):
     target = config_path("suites") / "paper.yaml"
     calls = _reached(monkeypatch, "fti.suites.build_suite")
     for out in (target, ROOT / "configs" / "suites" / "x.yaml", ROOT / "fti" / "x.yaml"):
-        _fails(["suite", "build", "paper", "--family", "random/train", "--seed", "1", "--out", str(out)],
+        fails_one_line(["suite", "build", "paper", "--family", "random/train", "--seed", "1", "--out", str(out)],
                r"--out: '.*' lies in the shipped data '.*'.*give the path explicitly with --force", capsys)
     assert not calls
     with pytest.raises(_Reached):  # explicit and --force: on purpose
@@ -253,10 +236,10 @@ def test_tune_default_leaves_the_shipped_presets(capsys, monkeypatch):
         main(["tune", name])
     assert Path(calls[0][1]["out_dir"]).resolve() == ROOT / "runs" / "tuned"
     # the folder `make tune` writes, without --force
-    _fails(["tune", "lee_buss", "--out-dir", "configs/tuned"], r"--out-dir: 'configs/tuned' lies in the shipped data",
+    fails_one_line(["tune", "lee_buss", "--out-dir", "configs/tuned"], r"--out-dir: 'configs/tuned' lies in the shipped data",
            capsys)
     monkeypatch.chdir(ROOT / "configs")  # here the default runs/tuned is shipped data: --force needs an explicit path
-    _fails(["tune", "lee_buss", "--force"], r"--out-dir: 'runs/tuned' lies in the shipped data", capsys)
+    fails_one_line(["tune", "lee_buss", "--force"], r"--out-dir: 'runs/tuned' lies in the shipped data", capsys)
     with pytest.raises(_Reached):  # `make tune`: explicit and --force
         main(["tune", "lee_buss", "--out-dir", str(config_path("tuned")), "--force"])
     assert _digests(config_path("tuned")) == shipped
@@ -265,7 +248,7 @@ def test_tune_default_leaves_the_shipped_presets(capsys, monkeypatch):
 def test_tune_replaces_a_preset_only_with_force(tmp_path, capsys, monkeypatch):
     (tmp_path / "lee_buss.yaml").write_text("old\n")
     calls = _reached(monkeypatch, "fti.tuning.tune")
-    _fails(["tune", "lee_buss", "--out-dir", str(tmp_path)], r"--out-dir: '.*lee_buss\.yaml' exists; pass --force",
+    fails_one_line(["tune", "lee_buss", "--out-dir", str(tmp_path)], r"--out-dir: '.*lee_buss\.yaml' exists; pass --force",
            capsys)
     assert not calls
     with pytest.raises(_Reached):
@@ -280,7 +263,7 @@ def test_tune_replaces_a_preset_only_with_force(tmp_path, capsys, monkeypatch):
 ])
 def test_commands_without_force_never_write_shipped_data(results, argv, capsys):
     argv = [a.format(pkg=ROOT, cfg=config_path(), results=results) for a in argv]
-    _fails(argv, r"lies in the shipped data '[^']*' \(the package's configs and code\); write elsewhere, "
+    fails_one_line(argv, r"lies in the shipped data '[^']*' \(the package's configs and code\); write elsewhere, "
                  r"e\.g\. under runs/$", capsys)
 
 
@@ -300,19 +283,19 @@ def test_commands_without_force_never_write_shipped_data(results, argv, capsys):
 def test_a_name_too_long_names_the_flag(tmp_path, short_scenario, results, argv, flag, capsys, monkeypatch):
     for work in ("fti.evaluation.evaluate", "fti.suites.build_suite", "fti.tuning.tune", "fti.rollout.run_episode",
                  "fti.bench.measure", "fti.leaderboard.render"):
-        _no_work(monkeypatch, work)
+        no_work(monkeypatch, work)
     before = _digests(tmp_path)
     argv = [a.format(tmp=tmp_path, long="n" * 300, scenario=short_scenario, results=results) for a in argv]
-    _fails(argv, rf"^fti \w+: error: {flag}: '.*': the (file|folder) name 'n{{300}}[.a-z]*' is 30\d bytes long",
+    fails_one_line(argv, rf"^fti \w+: error: {flag}: '.*': the (file|folder) name 'n{{300}}[.a-z]*' is 30\d bytes long",
            capsys)
     assert _digests(tmp_path) == before
 
 
 def test_a_name_too_long_for_the_temporary_file_is_refused(tmp_path, short_scenario, capsys, monkeypatch):
     """A name that fits but leaves no room for the temporary file it is written as first."""
-    _no_work(monkeypatch, "fti.evaluation.evaluate")
+    no_work(monkeypatch, "fti.evaluation.evaluate")
     name = "n" * 240 + ".json"
-    _fails(["eval", "pure_impedance:paper", "--scenario", str(short_scenario), "--quiet", "--out",
+    fails_one_line(["eval", "pure_impedance:paper", "--scenario", str(short_scenario), "--quiet", "--out",
             str(tmp_path / name)], rf"--out: '.*': the file name '{re.escape(name)}' is 245 bytes long; at most 241 "
            r"allowed here \(the file system's 255, less 14", capsys)
 
