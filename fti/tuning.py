@@ -16,6 +16,7 @@ gains and the search record go to ``<out-dir>/<controller>.yaml``: by default
 
 from __future__ import annotations
 
+import contextlib
 import math
 import multiprocessing
 from pathlib import Path
@@ -91,7 +92,7 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
                 bar.update()
         return [out[i * len(scenarios):(i + 1) * len(scenarios)] for i in range(len(gain_sets))]
 
-    try:
+    with pool or contextlib.nullcontext():  # a stop or a failure ends the workers at once (WorkerPool)
         def score(results: list[dict]) -> dict:
             return aggregate([r["scenario"] for r in results], [r["score"] for r in results],
                              [r["failed"] for r in results])
@@ -114,13 +115,6 @@ def tune(name: str, n_scenarios: int = 16, n_candidates: int = 40, refine_rounds
             for gains, res in zip(cands, run_all(cands, f"refine {r + 1}/{refine_rounds}")):
                 evaluated.append((gains, score(res)))
             width = width / 2
-    except BaseException:
-        if pool:  # a stop (SIGINT, SIGTERM) or a failure: the workers end now, not after every episode submitted
-            pool.stop()
-        raise
-    finally:
-        if pool:
-            pool.shutdown()
     best_gains, best_score = max(evaluated, key=lambda e: e[1]["mean"])
     default_score = evaluated[0][1]
     record = {
