@@ -50,7 +50,7 @@ import numpy as np
 from baselines.controller import Controller
 from baselines.normal_estimate import NormalEstimate
 from fti_env.force_sensor import lowpass_alpha
-from fti_env.observation import IDX, SIZE, clipped_bounds
+from fti_env.observation import SIZE, clipped_bounds, write
 from fti_env.validation import ConfigError, non_negative, positive
 
 #: the 1-D env's de_f/dt low-pass cutoff, ``FTI/ForceTracking-v0``'s default ``de_f_cutoff_hz``
@@ -105,6 +105,7 @@ class AlongNormal(SurfaceController):
         self._de_f = 0.0
         self._path0 = None
         self.obs_1d = np.zeros(SIZE, np.float32)
+        self._clip = clipped_bounds()  # the 1-D env's clip of f, e_f and de_f/dt
 
     def observation_1d(self, obs: np.ndarray) -> np.ndarray:
         """Update the estimate and the derivative with one surface observation; the law's 1-D observation."""
@@ -121,7 +122,7 @@ class AlongNormal(SurfaceController):
         if self._path0 is None:
             self._path0 = p.copy()
         x_d = p - self.x_d_depth_m * o[NORMAL]
-        f_lo, f_hi, e_lo, e_hi, de_lo, de_hi = clipped_bounds()
+        f_lo, f_hi, e_lo, e_hi, de_lo, de_hi = self._clip
         values = {
             "f_n": min(f_hi, max(f_lo, f)), "f_d_n": f_d, "e_f_n": min(e_hi, max(e_lo, e_f)),
             "de_f_dt_n_per_s": min(de_hi, max(de_lo, self._de_f)),
@@ -130,9 +131,7 @@ class AlongNormal(SurfaceController):
             "x_d_m": -float((x_d - p) @ n), "x_dc_m": self.x_dc_scale_m * float(o[LAST_ACTION] @ -n),
             "phase": float(o[PHASE]),
         }
-        for name, value in values.items():
-            self.obs_1d[IDX[name]] = value
-        return self.obs_1d
+        return write(self.obs_1d, values)
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         obs_1d = self.observation_1d(obs)

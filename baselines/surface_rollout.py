@@ -15,14 +15,15 @@ import math
 
 import numpy as np
 
+from baselines.along_normal import NORMAL
+
 FAILED_SCORE = -100.0
 
 
-def run_surface_episode(env, controller, seed: int | None = None, scenario=None, max_steps: int | None = None,
-                        obs_hook=None) -> dict:
+def run_surface_episode(env, controller, seed: int | None = None, scenario=None,
+                        max_steps: int | None = None) -> dict:
     """Roll ``controller`` out on ``env`` (``FTI/SurfaceTracking-v0``, wrapped or not) until it ends (or for
-    ``max_steps``). ``obs_hook(obs, info) -> obs``, if given, changes each observation before a
-    non-privileged controller sees it (an analysis stand-in, see ``docs/analysis/surface_baselines``).
+    ``max_steps``); only a privileged controller (the oracle) is handed each step's ``info``.
 
     Returns per-step arrays (``f_n``, ``f_d``, ``normal_true``, ``normal_nominal``, ``n_hat`` where the
     controller has one),
@@ -33,14 +34,12 @@ def run_surface_episode(env, controller, seed: int | None = None, scenario=None,
     u = env.unwrapped
     controller.reset(u.dt, u.task.x_dc_scale_m, float(info["x_d_depth_m"]))
     f_n, f_d, n_true, n_hat = [info["f_n_true_n"]], [info["f_d_n"]], [info["normal_true"]], []
-    n_nominal = [obs[18:21].astype(float)]
+    n_nominal = [obs[NORMAL].astype(float)]
     reason = None
     k = 0
     while True:
         if privileged:
             controller.observe_info(info)
-        elif obs_hook is not None:
-            obs = obs_hook(obs, info)
         action = controller.act(obs)
         if hasattr(controller, "n_hat"):
             n_hat.append(controller.n_hat)
@@ -49,7 +48,7 @@ def run_surface_episode(env, controller, seed: int | None = None, scenario=None,
         f_n.append(info["f_n_true_n"])
         f_d.append(info["f_d_n"])
         n_true.append(info["normal_true"])
-        n_nominal.append(obs[18:21].astype(float))
+        n_nominal.append(obs[NORMAL].astype(float))
         if terminated or truncated or (max_steps is not None and k >= max_steps):
             reason = info.get("termination_reason") if terminated else None
             break
